@@ -1,0 +1,118 @@
+cmake_minimum_required(VERSION 3.18)
+project(osmag VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact-geometry engine for osmAG area-graph maps")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(OSMAG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(OSMAG_BUILD_TESTS "Build the test suite" ON)
+option(OSMAG_BUILD_BENCHMARKS "Build osmag-bench" ON)
+option(OSMAG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
+find_package(LibXml2 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(osmag_warnings INTERFACE)
+target_compile_options(osmag_warnings INTERFACE -Wall -Wextra
+  $<$<BOOL:${OSMAG_WARNINGS_AS_ERRORS}>:-Werror>)
+if(OSMAG_SANITIZE)
+  target_compile_options(osmag_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(osmag_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One static library per module (include/osmag/<module> mirrored in src/<module>), each
+# linking only the modules to its left: core → io (no CGAL) → model → geometry →
+# validation, costs → planning → render. osmag::osmag is all of them.
+set(OSMAG_MODULES core io model geometry validation costs planning render)
+set(OSMAG_DEPS_core)
+set(OSMAG_DEPS_io osmag_core)
+set(OSMAG_DEPS_model osmag_io)
+set(OSMAG_DEPS_geometry osmag_model CGAL::CGAL)
+set(OSMAG_DEPS_validation osmag_geometry)
+set(OSMAG_DEPS_costs osmag_geometry)
+set(OSMAG_DEPS_planning osmag_costs)
+set(OSMAG_DEPS_render osmag_validation osmag_planning)
+set(OSMAG_MODULE_TARGETS)
+foreach(module IN LISTS OSMAG_MODULES)
+  file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+  if(NOT module_sources)
+    continue()
+  endif()
+  add_library(osmag_${module} STATIC ${module_sources})
+  add_library(osmag::${module} ALIAS osmag_${module})
+  set_target_properties(osmag_${module} PROPERTIES EXPORT_NAME ${module} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(osmag_${module} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(osmag_${module} PUBLIC ${OSMAG_DEPS_${module}}
+    PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:osmag_warnings>)
+  list(APPEND OSMAG_MODULE_TARGETS osmag_${module})
+endforeach()
+if(TARGET osmag_io)
+  target_link_libraries(osmag_io PRIVATE LibXml2::LibXml2)
+endif()
+if(TARGET osmag_model)
+  target_include_directories(osmag_model PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(osmag_model PRIVATE ${GeographicLib_LIBRARIES})
+endif()
+
+add_library(osmag INTERFACE)
+add_library(osmag::osmag ALIAS osmag)
+set_target_properties(osmag PROPERTIES EXPORT_NAME osmag)
+target_link_libraries(osmag INTERFACE ${OSMAG_MODULE_TARGETS})
+
+# Command-line tool: one file per subcommand; each registers itself (src/cli/command.hpp).
+file(GLOB OSMAG_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(osmag_cli ${OSMAG_CLI_SOURCES})
+set_target_properties(osmag_cli PROPERTIES OUTPUT_NAME osmag)
+target_link_libraries(osmag_cli PRIVATE osmag CLI11::CLI11 nlohmann_json::nlohmann_json osmag_warnings)
+
+if(OSMAG_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB OSMAG_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/bench/*.cpp)
+  add_executable(osmag-bench ${OSMAG_BENCH_SOURCES})
+  target_link_libraries(osmag-bench PRIVATE osmag benchmark::benchmark osmag_warnings)
+  target_compile_definitions(osmag-bench PRIVATE
+    OSMAG_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real"
+    OSMAG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
+
+# Map generator for benchmarks and property tests.
+if(EXISTS ${PROJECT_SOURCE_DIR}/tools/generate_map.cpp)
+  add_executable(osmag-generate ${PROJECT_SOURCE_DIR}/tools/generate_map.cpp)
+  target_link_libraries(osmag-generate PRIVATE osmag_model CLI11::CLI11 osmag_warnings)
+endif()
+
+if(OSMAG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Install and export: find_package(osmag) → osmag::osmag.
+install(TARGETS osmag ${OSMAG_MODULE_TARGETS} EXPORT osmagTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS osmag_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/osmag DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT osmagTargets NAMESPACE osmag:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osmag)
+configure_package_config_file(cmake/osmagConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/osmagConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osmag)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/osmagConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/osmagConfig.cmake ${PROJECT_BINARY_DIR}/osmagConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osmag)

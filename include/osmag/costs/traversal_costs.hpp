@@ -1,0 +1,131 @@
+// Traversal costs: for every free-space leaf area, the exact Euclidean shortest path
+// inside the area between each pair of its passages (the edges of the passage graph),
+// and from any point inside the area to each of its passages. Results are cached per
+// area and recomputed only for areas whose geometry, passages or options changed.
+// See docs/costs.md for the crossing-point choice, the radius model and the reasons.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "osmag/core/diagnostic.hpp"
+#include "osmag/geometry/shortest_path.hpp"
+#include "osmag/model/area_graph.hpp"
+
+namespace osmag::costs {
+
+using model::AreaIndex;
+using model::LocalPoint;
+using model::PassageIndex;
+
+struct CostOptions {
+    /// Robot radius in metres. 0: a point robot (paths may touch walls). With R > 0 a
+    /// path keeps at least R from walls (straight-skeleton interior offset) and a passage
+    /// narrower than 2R is impassable.
+    double radius = 0.0;
+    /// A crossing point outside its area but at most this far (metres) from the area's
+    /// boundary is moved to the nearest boundary point (exactly on it) and reported as
+    /// costs.crossing_point_snapped: drawing noise, not a missing link. Farther ones are
+    /// costs.passage_outside_area. 0 disables snapping.
+    double snap_distance = 0.01;
+};
+
+/// Stable codes of why a pair has no cost (also the codes of the area's diagnostics).
+namespace reason {
+/// The passage's crossing point is outside the area's polygon.
+inline constexpr const char* passage_outside_area = "costs.passage_outside_area";
+/// The passage has fewer than two points.
+inline constexpr const char* passage_degenerate = "costs.passage_degenerate";
+/// With --radius: the passage is narrower than 2R.
+inline constexpr const char* passage_too_narrow = "costs.passage_too_narrow";
+/// With --radius: the crossing point is not in the shrunken free space.
+inline constexpr const char* passage_blocked = "costs.passage_blocked_by_radius";
+/// The area's polygon has fewer than three distinct vertices or no area.
+inline constexpr const char* degenerate_area = "costs.degenerate_area";
+/// With --radius: the polygon could not be shrunk (it is not simple).
+inline constexpr const char* offset_failed = "costs.offset_failed";
+/// Both crossing points are in the free space, but no path joins them (a pinched or
+/// non-simple polygon, or parts separated by the radius).
+inline constexpr const char* not_connected = "costs.not_connected";
+}  // namespace reason
+
+/// The costs of one free-space leaf area. Indices i, j below are positions in `passages`.
+struct AreaCosts {
+    AreaIndex area = model::no_index;
+    /// Passages whose from or to resolved to this area, each once, in model order.
+    std::vector<PassageIndex> passages;
+    /// Where each passage is crossed (its midpoint, rounded to doubles for output).
+    std::vector<LocalPoint> crossing_points;
+    /// Empty when the passage can be used; else a reason code.
+    std::vector<std::string> passage_status;
+    /// n×n row-major, metres; nullopt where unreachable. Symmetric, 0 on the diagonal of
+    /// usable passages.
+    std::vector<std::optional<double>> matrix;
+    /// n×n polylines from crossing point i to crossing point j; empty where unreachable.
+    std::vector<std::vector<LocalPoint>> paths;
+    /// n×n; empty where reachable, else a reason code.
+    std::vector<std::string> reasons;
+    /// What went wrong in this area (codes as in `reason`, plus costs.area_not_simple and
+    /// costs.crossing_point_snapped).
+    Diagnostics problems;
+
+    std::size_t size() const noexcept { return passages.size(); }
+    std::optional<double> cost(std::size_t i, std::size_t j) const { return matrix.at(i * size() + j); }
+    const std::vector<LocalPoint>& path(std::size_t i, std::size_t j) const { return paths.at(i * size() + j); }
+    const std::string& why_unreachable(std::size_t i, std::size_t j) const { return reasons.at(i * size() + j); }
+    /// Position of `passage` in `passages`.
+    std::optional<std::size_t> position(PassageIndex passage) const noexcept;
+};
+
+struct CostStats {
+    std::size_t areas = 0;             ///< free-space leaves with a cost table
+    std::size_t areas_with_pairs = 0;  ///< of those, with at least two passages
+    std::size_t pairs = 0;             ///< unordered passage pairs i < j
+    std::size_t unreachable_pairs = 0;
+    std::map<std::string, std::size_t> unreachable_by_reason;
+    std::size_t recomputed = 0;        ///< areas computed by the last compute/update
+    std::size_t reused = 0;            ///< areas taken from the cache by the last update
+};
+
+class TraversalCosts {
+public:
+    TraversalCosts();
+    ~TraversalCosts();
+    TraversalCosts(TraversalCosts&&) noexcept;
+    TraversalCosts& operator=(TraversalCosts&&) noexcept;
+
+    /// Computes every free-space leaf of `graph` (model::is_free_space, no children).
+    /// Structure areas and non-leaves get no table. Never throws on bad geometry: pairs
+    /// that cannot be joined get nullopt and a reason. The graph must outlive nothing:
+    /// results are copies. O(Σ areas r² n) — see PolygonShortestPaths.
+    void compute(const model::AreaGraph& graph, const CostOptions& options = {});
+    /// Like compute, but reuses the result of every area whose content (way ids, polygon,
+    /// passage points, options) equals one of the previous compute/update. Returns the
+    /// number of areas computed anew.
+    std::size_t update(const model::AreaGraph& graph, const CostOptions& options = {});
+
+    const CostOptions& options() const noexcept;
+    /// One entry per free-space leaf, by ascending area index.
+    const std::vector<AreaCosts>& areas() const noexcept;
+    /// The table of `area`, or nullptr when it has none.
+    const AreaCosts* find(AreaIndex area) const noexcept;
+    /// The table of `area`. Throws std::out_of_range when it has none.
+    const AreaCosts& of(AreaIndex area) const;
+    const CostStats& stats() const noexcept;
+
+    /// Shortest paths from `point` (inside the area) to each of its passages, in the order
+    /// of of(area).passages; nullopt for passages that cannot be reached (and for all when
+    /// the point is outside the area's free space). Throws std::out_of_range when the area
+    /// has no table. O(r n + r² log r).
+    std::vector<std::optional<geometry::PolygonPath>> from_point(AreaIndex area, LocalPoint point) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace osmag::costs

@@ -1,0 +1,100 @@
+// Euclidean shortest paths inside one polygon: a visibility graph over the polygon's
+// reflex vertices, built once, then point-to-point and one-to-many queries (Dijkstra)
+// that return the paths. Free space is the closed polygon (interior and boundary), so a
+// path may touch the boundary, run along a wall and pass through a reflex vertex.
+// Every visibility decision is made with exact predicates, with no epsilon: Kernel (Epick)
+// on points given in doubles; for points on segments (passage midpoints), the predicate is
+// multilinear in each point, so it is decided from the signs of Epick predicates on the
+// segment's end points, falling back to ExactKernel only when those signs disagree.
+// CGAL stays in the .cpp: this header is plain doubles.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "osmag/model/frame.hpp"
+
+namespace osmag::geometry {
+
+using model::LocalPoint;
+
+/// A query point: the point a + t·(b − a) of segment ab, exactly, for points a, b given in
+/// doubles and 0 <= t <= 1. A plain point has t == 0 (or a == b). A passage's crossing
+/// point is the midpoint (t = 1/2) of its end nodes, which lie on the polygon's boundary;
+/// it is generally not representable in doubles and is kept exact, so that it lies
+/// exactly on the wall between them.
+struct Site {
+    LocalPoint a;
+    LocalPoint b;
+    double t = 0.0;
+
+    static Site point(LocalPoint p) noexcept { return {p, p, 0.0}; }
+    static Site midpoint(LocalPoint first, LocalPoint second) noexcept { return {first, second, 0.5}; }
+    /// Precondition: 0 <= t <= 1.
+    static Site on_segment(LocalPoint first, LocalPoint second, double t) noexcept { return {first, second, t}; }
+    bool is_point() const noexcept { return a == b || t == 0.0 || t == 1.0; }
+    /// The point rounded to doubles (for lengths and output).
+    LocalPoint approximate() const noexcept;
+};
+
+enum class PointLocation { inside, on_boundary, outside };
+const char* to_string(PointLocation location) noexcept;
+
+struct PolygonPath {
+    double length = 0.0;              ///< metres, summed over the segments in doubles
+    std::vector<LocalPoint> points;   ///< from the source to the target, both included
+};
+
+/// Shortest paths inside one polygon.
+///
+/// The ring may be given in either orientation, with or without the closing repeat, and
+/// with repeated consecutive vertices (they are dropped). It should be simple; a ring
+/// that touches itself at a vertex (a pinch, a vertex repeated later in the ring) is
+/// handled: at such a point a direction is free when it is free in any of the corners
+/// meeting there. A self-crossing ring never crashes but gets even-odd inside tests and
+/// is reported by `is_simple()`. Degenerate rings (fewer than 3 distinct vertices) make
+/// `valid()` false: nothing is inside, no path exists.
+///
+/// Construction: O(r² n) for n vertices and r reflex vertices (each candidate visibility
+/// edge — bitangent pairs only — is tested against the edges in O(n)). Queries: O(r n)
+/// to attach the source and each target to the graph, O(r² log r) for Dijkstra.
+class PolygonShortestPaths {
+public:
+    explicit PolygonShortestPaths(const std::vector<LocalPoint>& ring);
+    ~PolygonShortestPaths();
+    PolygonShortestPaths(PolygonShortestPaths&&) noexcept;
+    PolygonShortestPaths& operator=(PolygonShortestPaths&&) noexcept;
+
+    bool valid() const noexcept;
+    /// False when two non-adjacent edges meet (CGAL::is_simple_2 on the cleaned ring).
+    bool is_simple() const noexcept;
+    /// The cleaned ring, counterclockwise, without the closing repeat.
+    const std::vector<LocalPoint>& ring() const noexcept;
+    std::size_t reflex_vertex_count() const noexcept;
+    /// Edges of the visibility graph between reflex vertices.
+    std::size_t visibility_edge_count() const noexcept;
+
+    /// Exact location of a point relative to the closed polygon. O(n).
+    PointLocation locate(const Site& site) const;
+    /// True when the closed segment lies in the closed polygon. O(n).
+    bool visible(const Site& from, const Site& to) const;
+
+    /// Shortest path, or nullopt when `to` cannot be reached from `from` (either point
+    /// outside, or a part of the polygon not connected to the other).
+    std::optional<PolygonPath> shortest_path(const Site& from, const Site& to) const;
+    /// One Dijkstra from `from`; element i is the path to targets[i].
+    std::vector<std::optional<PolygonPath>> shortest_paths(const Site& from,
+                                                           const std::vector<Site>& targets) const;
+    /// Paths between all pairs of `sites`, row-major n×n (element i*n+j runs from site i
+    /// to site j; the diagonal is the zero-length path of a site in the polygon).
+    /// n Dijkstras, each site attached to the graph once.
+    std::vector<std::optional<PolygonPath>> all_pairs(const std::vector<Site>& sites) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace osmag::geometry

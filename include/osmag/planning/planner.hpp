@@ -1,0 +1,167 @@
+// Route planning on an osmAG map: point location, the passage graph over the leaf areas
+// (exact traversal costs from costs::TraversalCosts), A* with an admissible 3D heuristic,
+// a hierarchical search that jumps across non-leaf areas holding neither end, run-time
+// blocking of passages and areas, and the metric 3D path. See docs/planning.md.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "osmag/core/diagnostic.hpp"
+#include "osmag/costs/traversal_costs.hpp"
+#include "osmag/model/area_graph.hpp"
+#include "osmag/planning/cost_model.hpp"
+
+namespace osmag::planning {
+
+using model::LocalPoint;
+
+/// A position in the local frame and its level (the OSM `level` number).
+struct PlacePoint {
+    double x = 0.0;
+    double y = 0.0;
+    double level = 0.0;
+};
+
+/// Stable codes of PlanResult::reason.
+namespace reason {
+inline constexpr const char* found = "plan.found";
+/// The start / goal lies in no free-space leaf area of its level.
+inline constexpr const char* start_outside = "plan.start_outside_map";
+inline constexpr const char* goal_outside = "plan.goal_outside_map";
+/// The start / goal area is forbidden for the profile or blocked.
+inline constexpr const char* start_forbidden = "plan.start_area_forbidden";
+inline constexpr const char* goal_forbidden = "plan.goal_area_forbidden";
+/// The point cannot reach any usable passage of its area (and the other end is elsewhere).
+inline constexpr const char* start_isolated = "plan.start_isolated";
+/// No route: the two areas are in different components of the usable passage graph.
+inline constexpr const char* no_route = "plan.no_route";
+}  // namespace reason
+
+/// Where a point was found.
+struct Location {
+    bool found = false;
+    AreaIndex area = model::no_index;     ///< the smallest free-space leaf holding the point
+    bool on_boundary = false;
+    /// The point the route starts / ends at: the query point, or, when it was outside every
+    /// area by at most PlannerOptions::snap_distance_m, the nearest point inside (snapped).
+    LocalPoint point;
+    bool snapped = false;
+    /// When not found: the nearest free-space leaf of that level and the distance to it.
+    AreaIndex nearest = model::no_index;
+    double nearest_distance_m = 0.0;
+    std::string message;
+};
+
+/// The part of a route inside one leaf area.
+struct Leg {
+    AreaIndex area = model::no_index;
+    PassageIndex enter = model::no_index;  ///< no_index for the start leg
+    PassageIndex exit = model::no_index;   ///< no_index for the goal leg
+    std::vector<LocalPoint> points;        ///< from the entry point to the exit point
+    double z_enter = 0.0, z_exit = 0.0;    ///< elevation at the two ends
+};
+
+struct PathPoint {
+    double x = 0.0, y = 0.0, z = 0.0;
+    double level = 0.0;
+};
+
+struct PlanResult {
+    bool found = false;
+    std::string reason = reason::no_route;  ///< a code of planning::reason
+    std::string message;                   ///< for people
+    double length_m = 0.0;      ///< 3D length of `path` (vertical distance included)
+    double unrefined_length_m = 0.0;  ///< length through the passages' crossing points
+    double cost = 0.0;          ///< in the cost model's unit
+    double time_s = 0.0;
+    double climbed_m = 0.0;     ///< total vertical distance (up and down)
+    std::vector<AreaIndex> areas;        ///< the leaf areas crossed, in order
+    std::vector<PassageIndex> passages;  ///< the passages crossed, in order
+    std::vector<PathPoint> path;
+    std::vector<Leg> legs;
+    Location start, goal;
+    std::size_t expanded = 0;   ///< search nodes settled (for benchmarks)
+    bool hierarchical = false;  ///< whether the hierarchical search answered
+};
+
+enum class SearchMode { hierarchical, flat };
+
+struct PlannerOptions {
+    /// Precompute the hierarchy (costs between the boundary passages of every non-leaf).
+    bool hierarchy = true;
+    /// Shorten the path through the corridor after the search (docs/planning.md).
+    bool refine = true;
+    /// A point outside every area but at most this far from a free-space leaf is moved just
+    /// inside it: coordinates converted from WGS84 (or rounded midpoints of passages on an
+    /// outer wall) miss the boundary by nanometres. 0 disables snapping.
+    double snap_distance_m = 1e-4;
+};
+
+/// Counts for `osmag plan --stats` and the benchmarks.
+struct PlannerStats {
+    std::size_t leaf_areas = 0;          ///< free-space leaves with a cost table
+    std::size_t usable_passages = 0;
+    std::size_t edges = 0;               ///< directed passage-graph edges
+    std::size_t hierarchy_areas = 0;     ///< non-leaf areas with a boundary table
+    std::size_t boundary_pairs = 0;      ///< entries of those tables
+    double costs_ms = 0.0, graph_ms = 0.0, hierarchy_ms = 0.0;
+};
+
+class Planner {
+public:
+    /// Computes traversal costs (with the model's radius) and builds the passage graph and,
+    /// by default, the hierarchy. The graph must outlive the planner.
+    Planner(const model::AreaGraph& graph, std::shared_ptr<const CostModel> cost_model,
+            PlannerOptions options = {});
+    /// Uses costs computed already (their radius should match the model's).
+    Planner(const model::AreaGraph& graph, costs::TraversalCosts costs,
+            std::shared_ptr<const CostModel> cost_model, PlannerOptions options = {});
+    ~Planner();
+    Planner(Planner&&) noexcept;
+    Planner& operator=(Planner&&) noexcept;
+
+    const model::AreaGraph& graph() const noexcept;
+    const costs::TraversalCosts& costs() const noexcept;
+    const CostModel& cost_model() const noexcept;
+    const PlannerStats& stats() const noexcept;
+    /// Problems met while building (unusable passages, overlapping leaves, …).
+    const Diagnostics& diagnostics() const noexcept;
+
+    /// The free-space leaf holding (x, y) on `level`; ties between overlapping leaves go
+    /// to the smallest area (then the lowest way id). O(log n + k·m) with a grid per level.
+    Location locate(const PlacePoint& point) const;
+
+    /// Plans from `start` to `goal`. Thread-safe (calls are serialised).
+    PlanResult plan(const PlacePoint& start, const PlacePoint& goal,
+                    SearchMode mode = SearchMode::hierarchical) const;
+
+    /// Run-time closures (a closed door, an elevator out of service). Take effect at the
+    /// next plan(); the hierarchy tables of the enclosing areas are bypassed until the
+    /// element is unblocked. O(depth).
+    void block_passage(PassageIndex passage);
+    void unblock_passage(PassageIndex passage);
+    void block_area(AreaIndex area);
+    void unblock_area(AreaIndex area);
+    /// Blocks the area or passage a reference names ("way/-179125", "-179125", an
+    /// osmAG:id or a name). Returns false when nothing matches.
+    bool block(const std::string& reference);
+    bool unblock(const std::string& reference);
+    void unblock_all();
+    /// Re-evaluates the cost model for every area and passage (after the robot code
+    /// changed its mind) and rebuilds the hierarchy. O(precompute).
+    void refresh_costs();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// An element reference as "way/<id>".
+std::string area_ref(const model::AreaGraph& graph, AreaIndex area);
+std::string passage_ref(const model::AreaGraph& graph, PassageIndex passage);
+
+}  // namespace osmag::planning

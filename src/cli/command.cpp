@@ -1,0 +1,79 @@
+#include "command.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "osmag/io/writer.hpp"
+
+namespace osmag::cli {
+
+std::vector<CommandInfo>& command_registry() {
+    static std::vector<CommandInfo> registry;
+    return registry;
+}
+
+Registrar::Registrar(std::string name, std::string description, int order, CommandSetup setup) {
+    command_registry().push_back({std::move(name), std::move(description), order, std::move(setup)});
+}
+
+void add_map_options(CLI::App& app, MapOptions& options) {
+    app.add_option("MAP", options.path, "osmAG map (OSM XML)")->required();
+    app.add_option("--origin", options.origin,
+                   "LAT,LON origin of the local frame when the map has no root node");
+}
+
+static model::GeoPoint parse_origin(const std::string& text) {
+    const auto comma = text.find(',');
+    if (comma == std::string::npos) throw CLI::ValidationError("--origin", "expected LAT,LON, got '" + text + "'");
+    try {
+        std::size_t used_lat = 0, used_lon = 0;
+        const std::string lat_text = text.substr(0, comma), lon_text = text.substr(comma + 1);
+        const double lat = std::stod(lat_text, &used_lat), lon = std::stod(lon_text, &used_lon);
+        if (used_lat != lat_text.size() || used_lon != lon_text.size() || !std::isfinite(lat) ||
+            !std::isfinite(lon) || std::abs(lat) > 90 || std::abs(lon) > 180)
+            throw std::invalid_argument("range");
+        return {lat, lon};
+    } catch (const std::exception&) {
+        throw CLI::ValidationError("--origin", "expected LAT,LON in degrees, got '" + text + "'");
+    }
+}
+
+std::unique_ptr<LoadedMap> load_map(const MapOptions& options) {
+    model::BuildOptions build;
+    if (!options.origin.empty()) build.origin = parse_origin(options.origin);
+    auto read = io::read_file(options.path);
+    auto map = std::unique_ptr<LoadedMap>(new LoadedMap{options.path, std::move(read.document),
+                                                        std::move(read.diagnostics), {}});
+    map->graph = model::AreaGraph::build(map->document, map->diagnostics, build);
+    return map;
+}
+
+void add_output_options(CLI::App& app, OutputOptions& options) {
+    app.add_option("-o,--output", options.path, "write the result to this file (default: stdout)");
+    app.add_flag("-O,--overwrite", options.overwrite, "replace the output file if it exists");
+}
+
+void write_output(const OutputOptions& options, const std::string& content) {
+    if (options.path.empty() || options.path == "-") {
+        std::cout << content;
+        std::cout.flush();
+        return;
+    }
+    io::write_text_file_atomically(content, options.path, {options.overwrite});
+}
+
+std::string format_diagnostic(const Diagnostic& d, const std::string& fallback_file) {
+    std::ostringstream s;
+    s << (d.file.empty() ? fallback_file : d.file);
+    if (d.line > 0) s << ':' << d.line;
+    s << ": " << to_string(d.severity) << ' ' << d.code << ": " << d.message;
+    if (!d.elements.empty()) {
+        s << " (";
+        for (std::size_t i = 0; i < d.elements.size(); ++i) s << (i ? ", " : "") << d.elements[i];
+        s << ')';
+    }
+    return s.str();
+}
+
+}  // namespace osmag::cli

@@ -1,0 +1,72 @@
+// The command-line tool's plumbing (osmium-tool's conventions): one file per subcommand,
+// each registering itself with a static Registrar; results on stdout, messages on stderr;
+// exit 0 ok, 1 data problem, 2 usage or fatal error.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "osmag/core/diagnostic.hpp"
+#include "osmag/io/reader.hpp"
+#include "osmag/model/area_graph.hpp"
+
+namespace osmag::cli {
+
+enum ExitCode : int { exit_ok = 0, exit_data_problem = 1, exit_fatal = 2 };
+
+/// Configures the subcommand's options on `app` and returns the function that runs it
+/// after parsing (capture option storage in a shared_ptr).
+using CommandSetup = std::function<std::function<int()>(CLI::App& app)>;
+
+struct CommandInfo {
+    std::string name;
+    std::string description;
+    int order;  ///< position in `osmag -h`
+    CommandSetup setup;
+};
+
+std::vector<CommandInfo>& command_registry();
+
+struct Registrar {
+    Registrar(std::string name, std::string description, int order, CommandSetup setup);
+};
+
+/// A read document with its model. Not movable: the graph points into the document.
+struct LoadedMap {
+    std::string path;
+    io::Document document;
+    Diagnostics diagnostics;  ///< from reading and from building the model
+    model::AreaGraph graph;
+};
+
+/// Options every map-reading subcommand shares.
+struct MapOptions {
+    std::string path;
+    std::string origin;  ///< "lat,lon" when the map has no root node
+};
+
+/// Adds the positional MAP argument and --origin to `app`.
+void add_map_options(CLI::App& app, MapOptions& options);
+
+/// Reads and builds. Throws io::ReadError (the caller reports it and exits 2) and
+/// CLI::ValidationError for a malformed --origin.
+std::unique_ptr<LoadedMap> load_map(const MapOptions& options);
+
+/// Where results go: stdout, or a file written atomically (replaced only with overwrite).
+struct OutputOptions {
+    std::string path;  ///< empty or "-": stdout
+    bool overwrite = false;
+};
+void add_output_options(CLI::App& app, OutputOptions& options);
+/// Writes `content` to the chosen output. Throws io::WriteError.
+void write_output(const OutputOptions& options, const std::string& content);
+
+/// "MAP:LINE: severity code: message (way/-1, node/-2)".
+std::string format_diagnostic(const Diagnostic& diagnostic, const std::string& fallback_file);
+
+}  // namespace osmag::cli

@@ -1,0 +1,58 @@
+// osmag: the command-line tool. Subcommands register themselves (command.hpp).
+#include <algorithm>
+#include <iostream>
+
+#include "command.hpp"
+#include "osmag/io/reader.hpp"
+#include "osmag/io/writer.hpp"
+
+int main(int argc, char** argv) {
+    using namespace osmag::cli;
+    CLI::App app{"osmag: exact-geometry engine for osmAG area-graph maps", "osmag"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "osmag 0.1.0");
+    app.footer("Exit codes: 0 ok, 1 data problem, 2 usage or fatal error.\n"
+               "Run 'osmag COMMAND -h' for a command's options.");
+
+    auto& registry = command_registry();
+    std::sort(registry.begin(), registry.end(),
+              [](const CommandInfo& a, const CommandInfo& b) { return a.order < b.order; });
+    std::vector<std::pair<CLI::App*, std::function<int()>>> runners;
+    for (auto& command : registry) {
+        CLI::App* sub = app.add_subcommand(command.name, command.description);
+        runners.emplace_back(sub, command.setup(*sub));
+    }
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return exit_fatal;
+    }
+
+    for (auto& [sub, run] : runners) {
+        if (!sub->parsed()) continue;
+        try {
+            return run();
+        } catch (const osmag::io::ReadError& e) {
+            std::cerr << "osmag: " << e.what() << '\n';
+            return exit_fatal;
+        } catch (const osmag::io::WriteError& e) {
+            std::cerr << "osmag: " << e.what() << '\n';
+            return exit_fatal;
+        } catch (const CLI::Error& e) {
+            std::cerr << "osmag " << sub->get_name() << ": " << e.what() << '\n';
+            return exit_fatal;
+        } catch (const std::exception& e) {
+            std::cerr << "osmag " << sub->get_name() << ": fatal: " << e.what() << '\n';
+            return exit_fatal;
+        }
+    }
+    return exit_fatal;
+}

@@ -1,0 +1,305 @@
+// osmag plan: routes between two points (or many, from a CSV file) for a robot profile.
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/profile.hpp"
+
+namespace osmag::cli {
+namespace {
+
+struct PlanOptions {
+    MapOptions map;
+    OutputOptions output;
+    std::string from, to, from_latlon, to_latlon;
+    std::string profile = "pedestrian";
+    std::vector<std::string> avoid;
+    std::string queries;
+    bool flat = false;
+    bool json = false;
+    bool geojson = false;
+    bool no_refine = false;
+};
+
+/// "A,B,C" → three numbers. Throws CLI::ValidationError.
+std::array<double, 3> parse_triple(const std::string& text, const std::string& option) {
+    std::array<double, 3> values{};
+    std::stringstream in(text);
+    std::string item;
+    std::size_t k = 0;
+    while (std::getline(in, item, ',')) {
+        if (k == 3) throw CLI::ValidationError(option, "expected three comma-separated numbers: " + text);
+        std::size_t used = 0;
+        try {
+            values[k] = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(values[k]))
+            throw CLI::ValidationError(option, "not a number: '" + item + "'");
+        ++k;
+    }
+    if (k != 3) throw CLI::ValidationError(option, "expected three comma-separated numbers: " + text);
+    return values;
+}
+
+nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& graph) {
+    nlohmann::json j;
+    j["found"] = r.found;
+    j["reason"] = r.reason;
+    if (!r.message.empty()) j["message"] = r.message;
+    j["length_m"] = r.found ? nlohmann::json(r.length_m) : nlohmann::json(nullptr);
+    j["cost"] = r.found ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+    j["time_s"] = r.found ? nlohmann::json(r.time_s) : nlohmann::json(nullptr);
+    j["climbed_m"] = r.found ? nlohmann::json(r.climbed_m) : nlohmann::json(nullptr);
+    auto areas = nlohmann::json::array(), area_names = nlohmann::json::array();
+    for (auto a : r.areas) {
+        areas.push_back(planning::area_ref(graph, a));
+        area_names.push_back(graph.area(a).name);
+    }
+    auto passages = nlohmann::json::array(), passage_names = nlohmann::json::array();
+    for (auto p : r.passages) {
+        passages.push_back(planning::passage_ref(graph, p));
+        passage_names.push_back(graph.passage(p).name);
+    }
+    j["areas"] = areas;
+    j["area_names"] = area_names;
+    j["passages"] = passages;
+    j["passage_names"] = passage_names;
+    auto path = nlohmann::json::array();
+    for (const auto& p : r.path) path.push_back({{"x", p.x}, {"y", p.y}, {"z", p.z}, {"level", p.level}});
+    j["path"] = path;
+    const auto end = [&](const planning::Location& l) {
+        nlohmann::json e;
+        e["area"] = l.found ? nlohmann::json(planning::area_ref(graph, l.area)) : nlohmann::json(nullptr);
+        if (!l.found && l.nearest != model::no_index) {
+            e["nearest_area"] = planning::area_ref(graph, l.nearest);
+            e["nearest_distance_m"] = l.nearest_distance_m;
+        }
+        return e;
+    };
+    j["start"] = end(r.start);
+    j["goal"] = end(r.goal);
+    j["hierarchical"] = r.hierarchical;
+    return j;
+}
+
+nlohmann::json to_geojson(const planning::PlanResult& r, const model::AreaGraph& graph) {
+    auto features = nlohmann::json::array();
+    if (r.found && !r.path.empty()) {
+        auto coordinates = nlohmann::json::array();
+        for (const auto& p : r.path) {
+            const auto geo = graph.frame().to_geo({p.x, p.y});
+            coordinates.push_back({geo.lon, geo.lat, p.z});
+        }
+        auto props = to_json(r, graph);
+        props.erase("path");
+        features.push_back({{"type", "Feature"},
+                            {"geometry", {{"type", "LineString"}, {"coordinates", coordinates}}},
+                            {"properties", props}});
+        for (const auto& [name, point] : {std::pair{"start", r.path.front()}, std::pair{"goal", r.path.back()}}) {
+            const auto geo = graph.frame().to_geo({point.x, point.y});
+            features.push_back({{"type", "Feature"},
+                                {"geometry", {{"type", "Point"}, {"coordinates", {geo.lon, geo.lat, point.z}}}},
+                                {"properties", {{"role", name}, {"level", point.level}}}});
+        }
+    } else {
+        auto props = to_json(r, graph);
+        props.erase("path");
+        features.push_back({{"type", "Feature"}, {"geometry", nullptr}, {"properties", props}});
+    }
+    return {{"type", "FeatureCollection"}, {"features", features}};
+}
+
+std::string to_text(const planning::PlanResult& r, const model::AreaGraph& graph) {
+    std::ostringstream o;
+    if (!r.found) {
+        o << "no route (" << r.reason << "): " << r.message << '\n';
+        return o.str();
+    }
+    o << std::fixed << std::setprecision(2);
+    o << "route: " << r.length_m << " m, cost " << r.cost << ", " << r.time_s << " s, climbs "
+      << r.climbed_m << " m\n";
+    o << "areas (" << r.areas.size() << "):";
+    for (auto a : r.areas) {
+        o << ' ' << planning::area_ref(graph, a);
+        if (!graph.area(a).name.empty()) o << " (" << graph.area(a).name << ')';
+    }
+    o << "\npassages (" << r.passages.size() << "):";
+    for (auto p : r.passages) o << ' ' << planning::passage_ref(graph, p);
+    o << "\npath:\n";
+    o << std::setprecision(3);
+    for (const auto& p : r.path)
+        o << "  " << p.x << ' ' << p.y << ' ' << p.z << " level " << model::level_to_string(p.level) << '\n';
+    return o.str();
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+    std::vector<std::string> fields;
+    std::string field;
+    bool quoted = false;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+        const char c = line[k];
+        if (quoted) {
+            if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') field += '"', ++k;
+            else if (c == '"') quoted = false;
+            else field += c;
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            fields.push_back(field);
+            field.clear();
+        } else if (c != '\r') {
+            field += c;
+        }
+    }
+    fields.push_back(field);
+    return fields;
+}
+
+int run_queries(const PlanOptions& options, const LoadedMap& map, const planning::Planner& planner,
+                planning::SearchMode mode) {
+    std::ifstream in(options.queries);
+    if (!in) {
+        std::cerr << "osmag plan: cannot read " << options.queries << '\n';
+        return exit_fatal;
+    }
+    std::string line;
+    if (!std::getline(in, line)) {
+        std::cerr << "osmag plan: " << options.queries << " is empty\n";
+        return exit_fatal;
+    }
+    const auto header = split_csv_line(line);
+    std::map<std::string, std::size_t> column;
+    for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
+    const bool local = column.count("start_x") && column.count("start_y");
+    const bool geo = column.count("start_lat") && column.count("start_lon");
+    const std::vector<std::string> needed =
+        local ? std::vector<std::string>{"start_x", "start_y", "start_level", "goal_x", "goal_y", "goal_level"}
+              : std::vector<std::string>{"start_lat", "start_lon", "start_level", "goal_lat", "goal_lon", "goal_level"};
+    for (const auto& name : needed) {
+        if (!column.count(name) || (!local && !geo)) {
+            std::cerr << "osmag plan: " << options.queries << ": missing column " << name << '\n';
+            return exit_fatal;
+        }
+    }
+    std::ostringstream out;
+    bool all_found = true;
+    int row = 1;
+    while (std::getline(in, line)) {
+        ++row;
+        if (line.empty() || line == "\r") continue;
+        const auto fields = split_csv_line(line);
+        double v[6];
+        for (std::size_t k = 0; k < 6; ++k) {
+            const std::size_t c = column[needed[k]];
+            std::size_t used = 0;
+            try {
+                v[k] = c < fields.size() ? std::stod(fields[c], &used) : 0.0;
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (c >= fields.size() || used == 0) {
+                std::cerr << "osmag plan: " << options.queries << ':' << row << ": bad " << needed[k] << '\n';
+                return exit_fatal;
+            }
+        }
+        planning::PlacePoint start{v[0], v[1], v[2]}, goal{v[3], v[4], v[5]};
+        if (!local) {
+            const auto s = map.graph.frame().to_local(v[0], v[1]);
+            const auto g = map.graph.frame().to_local(v[3], v[4]);
+            start = {s.x, s.y, v[2]};
+            goal = {g.x, g.y, v[5]};
+        }
+        const auto result = planner.plan(start, goal, mode);
+        all_found = all_found && result.found;
+        nlohmann::json j;
+        if (column.count("id") && column["id"] < fields.size()) j["id"] = fields[column["id"]];
+        j.update(options.geojson ? to_geojson(result, map.graph) : to_json(result, map.graph));
+        out << j.dump() << '\n';
+    }
+    write_output(options.output, out.str());
+    return all_found ? exit_ok : exit_data_problem;
+}
+
+int run(const PlanOptions& options) {
+    const bool single = !(options.from.empty() && options.from_latlon.empty()) ||
+                        !(options.to.empty() && options.to_latlon.empty());
+    if (options.queries.empty()) {
+        if ((options.from.empty() == options.from_latlon.empty()) || (options.to.empty() == options.to_latlon.empty()))
+            throw CLI::ValidationError("plan", "give the start (--from or --from-latlon) and the goal (--to or --to-latlon), or --queries");
+    } else if (single) {
+        throw CLI::ValidationError("plan", "--queries cannot be combined with --from/--to");
+    }
+    planning::Profile profile;
+    try {
+        profile = planning::resolve_profile(options.profile);
+    } catch (const planning::ProfileError& e) {
+        std::cerr << "osmag plan: " << e.what() << '\n';
+        return exit_fatal;
+    }
+    const auto map = load_map(options.map);
+    planning::PlannerOptions planner_options;
+    planner_options.hierarchy = !options.flat;
+    planner_options.refine = !options.no_refine;
+    planning::Planner planner(map->graph, planning::make_cost_model(profile), planner_options);
+    for (const auto& ref : options.avoid) {
+        if (!planner.block(ref)) {
+            std::cerr << "osmag plan: --avoid " << ref << ": no area or passage has this reference\n";
+            return exit_fatal;
+        }
+    }
+    const auto mode = options.flat ? planning::SearchMode::flat : planning::SearchMode::hierarchical;
+    if (!options.queries.empty()) return run_queries(options, *map, planner, mode);
+
+    const auto point = [&](const std::string& local, const std::string& latlon, const char* name) {
+        if (!local.empty()) {
+            const auto v = parse_triple(local, name);
+            return planning::PlacePoint{v[0], v[1], v[2]};
+        }
+        const auto v = parse_triple(latlon, name);
+        if (std::abs(v[0]) > 90 || std::abs(v[1]) > 180)
+            throw CLI::ValidationError(name, "latitude or longitude out of range");
+        const auto p = map->graph.frame().to_local(v[0], v[1]);
+        return planning::PlacePoint{p.x, p.y, v[2]};
+    };
+    const auto start = point(options.from, options.from_latlon, "--from");
+    const auto goal = point(options.to, options.to_latlon, "--to");
+    const auto result = planner.plan(start, goal, mode);
+    if (options.geojson) write_output(options.output, to_geojson(result, map->graph).dump(1) + "\n");
+    else if (options.json) write_output(options.output, to_json(result, map->graph).dump(1) + "\n");
+    else write_output(options.output, to_text(result, map->graph));
+    if (!result.found) std::cerr << "osmag plan: " << result.message << '\n';
+    return result.found ? exit_ok : exit_data_problem;
+}
+
+const Registrar registrar{
+    "plan", "plan a route between two points for a robot profile", 60, [](CLI::App& app) {
+        auto options = std::make_shared<PlanOptions>();
+        add_map_options(app, options->map);
+        app.add_option("--from", options->from, "start X,Y,LEVEL in the local frame (metres)");
+        app.add_option("--to", options->to, "goal X,Y,LEVEL in the local frame (metres)");
+        app.add_option("--from-latlon", options->from_latlon, "start LAT,LON,LEVEL (WGS84)");
+        app.add_option("--to-latlon", options->to_latlon, "goal LAT,LON,LEVEL (WGS84)");
+        app.add_option("--profile", options->profile,
+                       "built-in profile (pedestrian, wheeled, legged) or a profile JSON file")
+            ->capture_default_str();
+        app.add_option("--avoid", options->avoid, "block these areas / passages (way/-179125, osmAG:id, name)");
+        app.add_option("--queries", options->queries, "CSV of queries; one JSON object per line");
+        app.add_flag("--flat", options->flat, "flat search (no hierarchy)");
+        app.add_flag("--no-refine", options->no_refine, "keep the crossing points at the passages' midpoints");
+        auto* json = app.add_flag("--json", options->json, "machine-readable output");
+        app.add_flag("--geojson", options->geojson, "GeoJSON output (WGS84)")->excludes(json);
+        add_output_options(app, options->output);
+        return [options] { return run(*options); };
+    }};
+
+}  // namespace
+}  // namespace osmag::cli

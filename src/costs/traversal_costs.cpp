@@ -1,0 +1,442 @@
+#include "osmag/costs/traversal_costs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <utility>
+
+#include "offset.hpp"
+
+namespace osmag::costs {
+
+using geometry::PointLocation;
+using geometry::PolygonShortestPaths;
+using geometry::Site;
+
+std::optional<std::size_t> AreaCosts::position(PassageIndex passage) const noexcept {
+    for (std::size_t i = 0; i < passages.size(); ++i)
+        if (passages[i] == passage) return i;
+    return std::nullopt;
+}
+
+namespace {
+
+using Key = std::vector<std::uint64_t>;
+
+std::uint64_t bits(double value) {
+    if (value == 0.0) value = 0.0;  // -0 and +0 are the same geometry
+    std::uint64_t result;
+    std::memcpy(&result, &value, sizeof result);
+    return result;
+}
+
+struct KeyHash {
+    std::size_t operator()(const Key& key) const noexcept {
+        std::uint64_t h = 0x9e3779b97f4a7c15ull;
+        for (std::uint64_t v : key) {
+            h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+            h *= 0xbf58476d1ce4e5b9ull;
+        }
+        return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+};
+
+double polyline_length(const std::vector<LocalPoint>& points) {
+    double length = 0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+        length += std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+    return length;
+}
+
+struct Nearest {
+    double distance = std::numeric_limits<double>::infinity();
+    std::size_t edge = 0;
+    double t = 0.0;
+};
+
+/// The boundary point nearest to p (in doubles: for reports and snapping, not decisions).
+Nearest nearest_on_ring(const std::vector<LocalPoint>& ring, LocalPoint p) {
+    Nearest best;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const LocalPoint a = ring[i], b = ring[(i + 1) % ring.size()];
+        const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+        const double t = std::clamp(l2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0.0, 0.0, 1.0);
+        const double d = std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
+        if (d < best.distance) best = {d, i, t};
+    }
+    return best;
+}
+
+/// The documented crossing point: the midpoint of a two-node passage; for longer ones the
+/// middle node (odd count) or the midpoint of the middle segment (even count).
+Site crossing_site(const std::vector<LocalPoint>& points) {
+    const std::size_t n = points.size();
+    if (n % 2 == 1) return Site::point(points[n / 2]);
+    return Site::midpoint(points[n / 2 - 1], points[n / 2]);
+}
+
+std::string describe(const model::Area& area) {
+    std::string text = area.ref().str();
+    if (!area.name.empty()) text += " (" + area.name + ")";
+    return text;
+}
+
+std::string format_metres(double value) {
+    std::ostringstream s;
+    if (value < 0.01) {
+        s.precision(2);
+        s << std::scientific << value;
+    } else {
+        s.precision(3);
+        s << std::fixed << value;
+    }
+    return s.str();
+}
+
+}  // namespace
+
+/// One area's result, shared between successive compute/update calls.
+struct AreaResult {
+    AreaCosts costs;
+    /// Without a radius: the area's polygon. With one: the components of its free space.
+    std::vector<PolygonShortestPaths> planners;
+    std::vector<Site> sites;              // per passage
+    std::vector<int> site_planner;        // per passage: index into planners, -1 unusable
+};
+
+struct TraversalCosts::Impl {
+    CostOptions options;
+    std::vector<AreaCosts> areas;         // copies for the public view
+    std::vector<std::shared_ptr<const AreaResult>> results;  // parallel to areas
+    std::unordered_map<AreaIndex, std::size_t> by_area;
+    std::unordered_map<Key, std::shared_ptr<const AreaResult>, KeyHash> cache;
+    CostStats stats;
+
+    static Key key_of(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options);
+    static std::shared_ptr<const AreaResult> compute_area(const model::AreaGraph& graph, const model::Area& area,
+                                                          const CostOptions& options);
+    void run(const model::AreaGraph& graph, const CostOptions& options, bool reuse);
+};
+
+namespace {
+
+std::vector<PassageIndex> unique_passages(const model::Area& area) {
+    std::vector<PassageIndex> result;
+    for (PassageIndex p : area.passages)
+        if (std::find(result.begin(), result.end(), p) == result.end()) result.push_back(p);
+    return result;
+}
+
+}  // namespace
+
+Key TraversalCosts::Impl::key_of(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options) {
+    Key key{bits(options.radius), bits(options.snap_distance), static_cast<std::uint64_t>(area.way_id),
+            area.polygon.size()};
+    for (const auto& p : area.polygon) {
+        key.push_back(bits(p.x));
+        key.push_back(bits(p.y));
+    }
+    for (PassageIndex index : unique_passages(area)) {
+        const auto& passage = graph.passage(index);
+        key.push_back(static_cast<std::uint64_t>(passage.way_id));
+        key.push_back(passage.points.size());
+        for (const auto& p : passage.points) {
+            key.push_back(bits(p.x));
+            key.push_back(bits(p.y));
+        }
+    }
+    return key;
+}
+
+std::shared_ptr<const AreaResult> TraversalCosts::Impl::compute_area(const model::AreaGraph& graph,
+                                                                     const model::Area& area,
+                                                                     const CostOptions& options) {
+    auto result = std::make_shared<AreaResult>();
+    AreaCosts& c = result->costs;
+    c.area = area.index;
+    c.passages = unique_passages(area);
+    const std::size_t n = c.passages.size();
+    c.crossing_points.resize(n);
+    c.passage_status.assign(n, {});
+    c.matrix.assign(n * n, std::nullopt);
+    c.paths.assign(n * n, {});
+    c.reasons.assign(n * n, {});
+    result->sites.resize(n);
+    result->site_planner.assign(n, -1);
+
+    const auto add_problem = [&](const char* code, Severity severity, std::string message,
+                                 std::vector<std::string> elements, std::optional<LocalPoint> at = std::nullopt,
+                                 std::vector<std::pair<std::string, double>> values = {}) {
+        Diagnostic d;
+        d.code = code;
+        d.severity = severity;
+        d.message = std::move(message);
+        d.elements = std::move(elements);
+        d.file = graph.document().source_name;
+        d.line = area.line;
+        if (at) d.location = Location{at->x, at->y, area.level_text};
+        d.values = std::move(values);
+        c.problems.add(std::move(d));
+    };
+    const std::string area_ref = area.ref().str();
+
+    PolygonShortestPaths polygon(area.polygon);
+    if (!polygon.valid()) {
+        add_problem(reason::degenerate_area, Severity::error,
+                    "area " + describe(area) + " has fewer than three distinct vertices or no area: no costs",
+                    {area_ref});
+    } else if (!polygon.is_simple()) {
+        add_problem("costs.area_not_simple", Severity::warning,
+                    "area " + describe(area) +
+                        " is not a simple polygon: costs use its even-odd region, pinch points joining the parts",
+                    {area_ref});
+    }
+
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& passage = graph.passage(c.passages[i]);
+        const std::string passage_ref = passage.ref().str();
+        if (passage.points.size() < 2) {
+            c.passage_status[i] = reason::passage_degenerate;
+            if (!passage.points.empty()) c.crossing_points[i] = passage.points.front();
+            add_problem(reason::passage_degenerate, Severity::warning,
+                        "passage " + passage_ref + " has fewer than two points: it cannot be crossed",
+                        {passage_ref, area_ref});
+            continue;
+        }
+        Site site = crossing_site(passage.points);
+        result->sites[i] = site;
+        c.crossing_points[i] = site.approximate();
+        if (!polygon.valid()) {
+            c.passage_status[i] = reason::degenerate_area;
+            continue;
+        }
+        if (polygon.locate(site) == PointLocation::outside) {
+            const auto& ring = polygon.ring();
+            const auto nearest = nearest_on_ring(ring, c.crossing_points[i]);
+            const double distance = nearest.distance;
+            if (distance <= options.snap_distance) {
+                // a + t (b − a) is exactly on the edge for t in [0, 1].
+                site = Site::on_segment(ring[nearest.edge], ring[(nearest.edge + 1) % ring.size()], nearest.t);
+                result->sites[i] = site;
+                c.crossing_points[i] = site.approximate();
+                add_problem("costs.crossing_point_snapped", Severity::info,
+                            "the crossing point of passage " + passage_ref + " was " + format_metres(distance) +
+                                " m outside area " + describe(area) + ": moved onto its boundary",
+                            {passage_ref, area_ref}, c.crossing_points[i], {{"distance_m", distance}});
+            }
+        }
+        if (polygon.locate(site) == PointLocation::outside) {
+            const double distance = nearest_on_ring(polygon.ring(), c.crossing_points[i]).distance;
+            c.passage_status[i] = reason::passage_outside_area;
+            add_problem(reason::passage_outside_area, Severity::warning,
+                        "the crossing point of passage " + passage_ref + " is " + format_metres(distance) +
+                            " m outside area " + describe(area) + ": its pairs are unreachable",
+                        {passage_ref, area_ref}, c.crossing_points[i], {{"distance_m", distance}});
+            continue;
+        }
+        if (options.radius > 0) {
+            const double width = polyline_length(passage.points);
+            if (width < 2 * options.radius) {
+                c.passage_status[i] = reason::passage_too_narrow;
+                add_problem(reason::passage_too_narrow, Severity::warning,
+                            "passage " + passage_ref + " is " + format_metres(width) +
+                                " m wide, narrower than twice the radius: impassable",
+                            {passage_ref, area_ref}, c.crossing_points[i],
+                            {{"width_m", width}, {"radius_m", options.radius}});
+            }
+        }
+    }
+
+    // The planners and where each usable crossing point is.
+    if (polygon.valid() && options.radius > 0) {
+        std::vector<std::pair<LocalPoint, LocalPoint>> doorways;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!c.passage_status[i].empty()) continue;
+            const auto& points = graph.passage(c.passages[i]).points;
+            for (std::size_t k = 1; k < points.size(); ++k) doorways.emplace_back(points[k - 1], points[k]);
+        }
+        const auto components = detail::shrink(polygon.ring(), doorways, options.radius);
+        if (!components) {
+            add_problem(reason::offset_failed, Severity::error,
+                        "area " + describe(area) + " could not be shrunk by the radius (with its doorways it is " +
+                            "not a simple polygon): no costs",
+                        {area_ref});
+            for (auto& status : c.passage_status)
+                if (status.empty()) status = reason::offset_failed;
+        } else {
+            for (const auto& ring : *components) result->planners.emplace_back(ring);
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!c.passage_status[i].empty()) continue;
+                const Site at = Site::point(c.crossing_points[i]);
+                for (std::size_t k = 0; k < result->planners.size(); ++k) {
+                    if (result->planners[k].locate(at) != PointLocation::outside) {
+                        result->site_planner[i] = static_cast<int>(k);
+                        result->sites[i] = at;
+                        break;
+                    }
+                }
+                if (result->site_planner[i] < 0) {
+                    const auto& passage = graph.passage(c.passages[i]);
+                    c.passage_status[i] = reason::passage_blocked;
+                    add_problem(reason::passage_blocked, Severity::warning,
+                                "passage " + passage.ref().str() + " cannot be reached by a robot of radius " +
+                                    format_metres(options.radius) + " m in area " + describe(area),
+                                {passage.ref().str(), area_ref}, c.crossing_points[i],
+                                {{"radius_m", options.radius}});
+                }
+            }
+        }
+    } else if (polygon.valid()) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (c.passage_status[i].empty()) result->site_planner[i] = 0;
+        result->planners.push_back(std::move(polygon));
+    }
+
+    // All pairs, planner by planner.
+    for (std::size_t k = 0; k < result->planners.size(); ++k) {
+        std::vector<std::size_t> members;
+        std::vector<Site> sites;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (result->site_planner[i] == static_cast<int>(k)) {
+                members.push_back(i);
+                sites.push_back(result->sites[i]);
+            }
+        }
+        if (members.empty()) continue;
+        const auto all = result->planners[k].all_pairs(sites);
+        const std::size_t m = members.size();
+        for (std::size_t a = 0; a < m; ++a) {
+            for (std::size_t b = 0; b < m; ++b) {
+                const auto& path = all[a * m + b];
+                if (!path) continue;
+                const std::size_t cell = members[a] * n + members[b];
+                c.matrix[cell] = path->length;
+                c.paths[cell] = path->points;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j) {
+            const std::size_t cell = i * n + j;
+            if (c.matrix[cell]) continue;
+            if (!c.passage_status[i].empty()) c.reasons[cell] = c.passage_status[i];
+            else if (!c.passage_status[j].empty()) c.reasons[cell] = c.passage_status[j];
+            else c.reasons[cell] = reason::not_connected;
+            if (i < j && c.reasons[cell] == reason::not_connected) {
+                const auto& pi = graph.passage(c.passages[i]);
+                const auto& pj = graph.passage(c.passages[j]);
+                add_problem(reason::not_connected, Severity::warning,
+                            "no path inside area " + describe(area) + " joins passages " + pi.ref().str() +
+                                " and " + pj.ref().str(),
+                            {pi.ref().str(), pj.ref().str(), area_ref});
+            }
+        }
+    }
+    return result;
+}
+
+void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions& new_options, bool reuse) {
+    decltype(cache) next_cache;
+    areas.clear();
+    results.clear();
+    by_area.clear();
+    stats = {};
+    for (const auto& area : graph.areas()) {
+        if (!area.is_leaf() || !model::is_free_space(area.type)) continue;
+        Key key = key_of(graph, area, new_options);
+        std::shared_ptr<const AreaResult> result;
+        if (reuse) {
+            const auto found = cache.find(key);
+            if (found != cache.end()) result = found->second;
+        }
+        if (result) {
+            ++stats.reused;
+        } else {
+            result = compute_area(graph, area, new_options);
+            ++stats.recomputed;
+        }
+        AreaCosts view = result->costs;
+        view.area = area.index;            // indices may differ in a new graph
+        view.passages = unique_passages(area);
+        by_area[area.index] = areas.size();
+        areas.push_back(std::move(view));
+        results.push_back(result);
+        next_cache.emplace(std::move(key), std::move(result));
+    }
+    cache = std::move(next_cache);
+    options = new_options;
+    for (const auto& c : areas) {
+        ++stats.areas;
+        const std::size_t n = c.size();
+        if (n >= 2) ++stats.areas_with_pairs;
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = i + 1; j < n; ++j) {
+                ++stats.pairs;
+                if (c.cost(i, j)) continue;
+                ++stats.unreachable_pairs;
+                ++stats.unreachable_by_reason[c.why_unreachable(i, j)];
+            }
+        }
+    }
+}
+
+TraversalCosts::TraversalCosts() : impl_(std::make_unique<Impl>()) {}
+TraversalCosts::~TraversalCosts() = default;
+TraversalCosts::TraversalCosts(TraversalCosts&&) noexcept = default;
+TraversalCosts& TraversalCosts::operator=(TraversalCosts&&) noexcept = default;
+
+void TraversalCosts::compute(const model::AreaGraph& graph, const CostOptions& options) {
+    impl_->run(graph, options, false);
+}
+
+std::size_t TraversalCosts::update(const model::AreaGraph& graph, const CostOptions& options) {
+    impl_->run(graph, options, true);
+    return impl_->stats.recomputed;
+}
+
+const CostOptions& TraversalCosts::options() const noexcept { return impl_->options; }
+const std::vector<AreaCosts>& TraversalCosts::areas() const noexcept { return impl_->areas; }
+const CostStats& TraversalCosts::stats() const noexcept { return impl_->stats; }
+
+const AreaCosts* TraversalCosts::find(AreaIndex area) const noexcept {
+    const auto found = impl_->by_area.find(area);
+    return found == impl_->by_area.end() ? nullptr : &impl_->areas[found->second];
+}
+
+const AreaCosts& TraversalCosts::of(AreaIndex area) const {
+    const AreaCosts* c = find(area);
+    if (!c) throw std::out_of_range("osmag::costs: area " + std::to_string(area) + " has no cost table");
+    return *c;
+}
+
+std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(AreaIndex area, LocalPoint point) const {
+    const auto found = impl_->by_area.find(area);
+    if (found == impl_->by_area.end())
+        throw std::out_of_range("osmag::costs: area " + std::to_string(area) + " has no cost table");
+    const AreaResult& result = *impl_->results[found->second];
+    const std::size_t n = result.sites.size();
+    std::vector<std::optional<geometry::PolygonPath>> paths(n);
+    const Site from = Site::point(point);
+    for (std::size_t k = 0; k < result.planners.size(); ++k) {
+        if (result.planners[k].locate(from) == PointLocation::outside) continue;
+        std::vector<std::size_t> members;
+        std::vector<Site> targets;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (result.site_planner[i] == static_cast<int>(k)) {
+                members.push_back(i);
+                targets.push_back(result.sites[i]);
+            }
+        }
+        auto found_paths = result.planners[k].shortest_paths(from, targets);
+        for (std::size_t m = 0; m < members.size(); ++m) paths[members[m]] = std::move(found_paths[m]);
+        break;
+    }
+    return paths;
+}
+
+}  // namespace osmag::costs

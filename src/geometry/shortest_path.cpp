@@ -1,0 +1,587 @@
+#include "osmag/geometry/shortest_path.hpp"
+
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <utility>
+
+#include "osmag/geometry/kernel.hpp"
+
+namespace osmag::geometry {
+
+namespace {
+
+using Orientation = CGAL::Orientation;
+using Comparison = CGAL::Comparison_result;
+using Interval = CGAL::Interval_nt<>;
+
+/// A point of the computation: a vertex or plain query point (t == 0: the point a), or the
+/// exact point a + t·(b − a) with 0 < t < 1.
+struct XP {
+    Point a, b;
+    double t = 0.0;
+    LocalPoint approx;
+    bool plain() const noexcept { return t == 0.0; }
+};
+
+XP make_point(LocalPoint p) { return {Point(p.x, p.y), Point(p.x, p.y), 0.0, p}; }
+
+XP make_point(const Site& site) {
+    if (site.is_point()) return make_point(site.t == 1.0 ? site.b : site.a);
+    return {Point(site.a.x, site.a.y), Point(site.b.x, site.b.y), site.t, site.approximate()};
+}
+
+ExactPoint exact(const XP& p) {
+    const ExactPoint a(p.a.x(), p.a.y());
+    if (p.plain()) return a;
+    const ExactPoint b(p.b.x(), p.b.y());
+    if (p.t == 0.5) return CGAL::midpoint(a, b);
+    return a + (b - a) * ExactKernel::FT(p.t);
+}
+
+double coordinate(const Point& p, int axis) { return axis == 0 ? p.x() : p.y(); }
+
+Interval interval(const XP& p, int axis) {
+    const Interval a(coordinate(p.a, axis));
+    if (p.plain()) return a;
+    return a + Interval(p.t) * (Interval(coordinate(p.b, axis)) - a);
+}
+
+/// Orientation of three points. The orientation determinant is affine in each point, so
+/// for points on segments it is a positive combination of the determinants of the end
+/// points: when those (exact, Epick) agree in sign, so does the sum. Otherwise an interval
+/// filter, then the exact kernel.
+Orientation orient(const XP& p, const XP& q, const XP& r) {
+    if (p.plain() && q.plain() && r.plain()) return CGAL::orientation(p.a, q.a, r.a);
+    const Point* ps[2] = {&p.a, &p.b};
+    const Point* qs[2] = {&q.a, &q.b};
+    const Point* rs[2] = {&r.a, &r.b};
+    bool positive = false, negative = false;
+    for (int i = 0; i < (p.plain() ? 1 : 2); ++i)
+        for (int j = 0; j < (q.plain() ? 1 : 2); ++j)
+            for (int k = 0; k < (r.plain() ? 1 : 2); ++k) {
+                const auto o = CGAL::orientation(*ps[i], *qs[j], *rs[k]);
+                if (o == CGAL::LEFT_TURN) positive = true;
+                else if (o == CGAL::RIGHT_TURN) negative = true;
+            }
+    if (!(positive && negative)) return positive ? CGAL::LEFT_TURN : (negative ? CGAL::RIGHT_TURN : CGAL::COLLINEAR);
+    if ((p.plain() || p.t == 0.5) && (q.plain() || q.t == 0.5) && (r.plain() || r.t == 0.5)) {
+        // Midpoints: the determinant is a multiple of the plain sum of the terms. Each term
+        // in doubles has an error below 3.3e-16 of its magnitude sum (Shewchuk's orient2d
+        // bound); with the final sum's rounding, 1e-15 of the total is a safe bound.
+        double sum = 0.0, magnitude = 0.0;
+        for (int i = 0; i < (p.plain() ? 1 : 2); ++i)
+            for (int j = 0; j < (q.plain() ? 1 : 2); ++j)
+                for (int k = 0; k < (r.plain() ? 1 : 2); ++k) {
+                    const Point &a = *ps[i], &b = *qs[j], &c = *rs[k];
+                    const double left = (b.x() - a.x()) * (c.y() - a.y());
+                    const double right = (b.y() - a.y()) * (c.x() - a.x());
+                    sum += left - right;
+                    magnitude += std::abs(left) + std::abs(right);
+                }
+        const double bound = 1e-15 * (magnitude + std::abs(sum));
+        if (sum > bound) return CGAL::LEFT_TURN;
+        if (sum < -bound) return CGAL::RIGHT_TURN;
+    }
+    {
+        const Interval px = interval(p, 0), py = interval(p, 1);
+        const Interval det = (interval(q, 0) - px) * (interval(r, 1) - py) - (interval(q, 1) - py) * (interval(r, 0) - px);
+        if (det.inf() > 0) return CGAL::LEFT_TURN;
+        if (det.sup() < 0) return CGAL::RIGHT_TURN;
+    }
+    return CGAL::orientation(exact(p), exact(q), exact(r));
+}
+
+/// 2·coordinate as an exact unevaluated sum hi + lo (Knuth's TwoSum), for a plain point
+/// or a midpoint. Rounding to nearest is monotonic, so sums compare as (hi, lo) pairs.
+std::pair<double, double> twice(const XP& p, int axis) {
+    const double a = coordinate(p.a, axis);
+    if (p.plain()) return {2 * a, 0.0};
+    const double b = coordinate(p.b, axis);
+    const double hi = a + b, bb = hi - a;
+    return {hi, (a - (hi - bb)) + (b - bb)};
+}
+
+Comparison compare(const XP& p, const XP& q, int axis) {
+    const bool p_exact = p.plain() || coordinate(p.a, axis) == coordinate(p.b, axis);
+    const bool q_exact = q.plain() || coordinate(q.a, axis) == coordinate(q.b, axis);
+    if (p_exact && q_exact) return CGAL::compare(coordinate(p.a, axis), coordinate(q.a, axis));
+    if ((p.plain() || p.t == 0.5) && (q.plain() || q.t == 0.5)) {
+        const auto [p_hi, p_lo] = twice(p, axis);
+        const auto [q_hi, q_lo] = twice(q, axis);
+        if (p_hi != q_hi) return p_hi < q_hi ? CGAL::SMALLER : CGAL::LARGER;
+        return CGAL::compare(p_lo, q_lo);
+    }
+    const Interval ip = interval(p, axis), iq = interval(q, axis);
+    if (ip.sup() < iq.inf()) return CGAL::SMALLER;
+    if (ip.inf() > iq.sup()) return CGAL::LARGER;
+    const ExactPoint ep = exact(p), eq = exact(q);
+    return axis == 0 ? CGAL::compare_x(ep, eq) : CGAL::compare_y(ep, eq);
+}
+Comparison compare_x(const XP& p, const XP& q) { return compare(p, q, 0); }
+Comparison compare_y(const XP& p, const XP& q) { return compare(p, q, 1); }
+
+bool equal(const XP& p, const XP& q) {
+    if (p.plain() && q.plain()) return p.a == q.a;
+    return compare_x(p, q) == CGAL::EQUAL && compare_y(p, q) == CGAL::EQUAL;
+}
+
+/// q lies between p and r (endpoints included). Precondition: the three are collinear.
+bool ordered(const XP& p, const XP& q, const XP& r) {
+    if (p.plain() && q.plain() && r.plain()) return CGAL::collinear_are_ordered_along_line(p.a, q.a, r.a);
+    for (int axis = 0; axis < 2; ++axis) {
+        const auto pr = compare(p, r, axis);
+        if (pr == CGAL::EQUAL) continue;
+        const auto pq = compare(p, q, axis), qr = compare(q, r, axis);
+        return pr == CGAL::SMALLER ? (pq != CGAL::LARGER && qr != CGAL::LARGER)
+                                   : (pq != CGAL::SMALLER && qr != CGAL::SMALLER);
+    }
+    return equal(p, q);
+}
+
+struct Box {
+    double xmin, xmax, ymin, ymax;
+    bool overlaps(const Box& o) const noexcept {
+        return xmin <= o.xmax && o.xmin <= xmax && ymin <= o.ymax && o.ymin <= ymax;
+    }
+};
+
+/// A box that contains the point (for a point on a segment: the segment's box).
+Box box_of(const XP& p) {
+    if (p.plain()) return {p.a.x(), p.a.x(), p.a.y(), p.a.y()};
+    return {std::min(p.a.x(), p.b.x()), std::max(p.a.x(), p.b.x()), std::min(p.a.y(), p.b.y()),
+            std::max(p.a.y(), p.b.y())};
+}
+Box join(const Box& a, const Box& b) {
+    return {std::min(a.xmin, b.xmin), std::max(a.xmax, b.xmax), std::min(a.ymin, b.ymin),
+            std::max(a.ymax, b.ymax)};
+}
+
+double distance(LocalPoint a, LocalPoint b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+LocalPoint Site::approximate() const noexcept {
+    if (a == b || t == 0.0) return a;
+    if (t == 1.0) return b;
+    // a/2 + b/2 cannot overflow; one rounding.
+    if (t == 0.5) return {a.x * 0.5 + b.x * 0.5, a.y * 0.5 + b.y * 0.5};
+    return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
+
+const char* to_string(PointLocation location) noexcept {
+    switch (location) {
+        case PointLocation::inside: return "inside";
+        case PointLocation::on_boundary: return "on_boundary";
+        case PointLocation::outside: return "outside";
+    }
+    return "outside";
+}
+
+struct PolygonShortestPaths::Impl {
+    std::vector<LocalPoint> ring;
+    std::vector<XP> R;                 // the ring's vertices (plain points)
+    std::vector<Box> edge_boxes;       // edge i joins vertex i and i+1
+    std::vector<int> group;            // vertices at the same location share a group id
+    std::vector<bool> shared;          // the vertex's location occurs more than once
+    std::vector<std::vector<std::size_t>> group_members;
+    bool valid = false;
+    bool simple = false;
+
+    // Graph nodes: one vertex per location that a shortest path may bend at.
+    std::vector<std::size_t> nodes;    // vertex index of each node
+    std::vector<std::vector<std::pair<std::size_t, double>>> adjacency;
+    std::size_t edge_count = 0;
+    std::size_t reflex = 0;
+
+    std::size_t size() const noexcept { return ring.size(); }
+    std::size_t next(std::size_t i) const noexcept { return i + 1 == ring.size() ? 0 : i + 1; }
+    std::size_t prev(std::size_t i) const noexcept { return i == 0 ? ring.size() - 1 : i - 1; }
+
+    // Is the direction from vertex i towards t inside the closed interior angle at i?
+    bool cone_contains(std::size_t i, const XP& t) const {
+        const XP& u = R[prev(i)];
+        const XP& v = R[i];
+        const XP& w = R[next(i)];
+        const auto turn = CGAL::orientation(u.a, v.a, w.a);
+        if (turn == CGAL::LEFT_TURN)
+            return orient(u, v, t) != CGAL::RIGHT_TURN && orient(v, w, t) != CGAL::RIGHT_TURN;
+        if (turn == CGAL::RIGHT_TURN)
+            return orient(u, v, t) != CGAL::RIGHT_TURN || orient(v, w, t) != CGAL::RIGHT_TURN;
+        if (CGAL::collinear_are_ordered_along_line(u.a, v.a, w.a)) return orient(u, v, t) != CGAL::RIGHT_TURN;
+        // A spike (u and w on the same ray from v): only the direction along it is free.
+        return orient(v, w, t) == CGAL::COLLINEAR && (ordered(v, w, t) || ordered(v, t, w));
+    }
+
+    // Exact angular order of directions x→a, counterclockwise from the +x axis.
+    static int half(const XP& x, const XP& a) {
+        const auto cy = compare_y(a, x);
+        if (cy == CGAL::LARGER) return 0;
+        if (cy == CGAL::SMALLER) return 1;
+        return compare_x(a, x) == CGAL::LARGER ? 0 : 1;
+    }
+    static bool angle_less(const XP& x, const XP& a, const XP& b) {
+        const int ha = half(x, a), hb = half(x, b);
+        if (ha != hb) return ha < hb;
+        return orient(x, a, b) == CGAL::LEFT_TURN;
+    }
+    static bool same_direction(const XP& x, const XP& a, const XP& b) {
+        return half(x, a) == half(x, b) && orient(x, a, b) == CGAL::COLLINEAR;
+    }
+
+    // At a location where several corners meet (a pinch), the even-odd rule: going
+    // counterclockwise from the first outgoing edge (interior on its left), every edge
+    // passed flips inside/outside. Directions along an edge are on the boundary: free.
+    bool free_at_shared(std::size_t i, const XP& t) const {
+        const XP& x = R[i];
+        const auto& members = group_members[group[i]];
+        const XP& e0 = R[next(members.front())];
+        std::vector<const XP*> rays;
+        for (std::size_t m : members) {
+            rays.push_back(&R[next(m)]);
+            rays.push_back(&R[prev(m)]);
+        }
+        for (const XP* r : rays)
+            if (same_direction(x, *r, t)) return true;
+        const bool wraps = !angle_less(x, e0, t);
+        std::size_t passed = 0;
+        for (const XP* r : rays) {
+            if (same_direction(x, *r, e0)) continue;
+            const bool after_e0 = angle_less(x, e0, *r);
+            const bool before_t = angle_less(x, *r, t);
+            if (wraps ? (after_e0 || before_t) : (after_e0 && before_t)) ++passed;
+        }
+        return passed % 2 == 0;
+    }
+
+    bool free_at_vertex(std::size_t i, const XP& t) const {
+        return shared[i] ? free_at_shared(i, t) : cone_contains(i, t);
+    }
+
+    PointLocation locate(const XP& x) const {
+        if (!valid) return PointLocation::outside;
+        const Box bx = box_of(x);
+        bool inside = false;
+        for (std::size_t i = 0; i < size(); ++i) {
+            const XP& a = R[i];
+            const XP& b = R[next(i)];
+            if (edge_boxes[i].overlaps(bx) && orient(a, b, x) == CGAL::COLLINEAR && ordered(a, x, b))
+                return PointLocation::on_boundary;
+            if (edge_boxes[i].ymax < bx.ymin || edge_boxes[i].ymin > bx.ymax) continue;  // cannot straddle
+            const bool a_above = compare_y(a, x) == CGAL::LARGER;
+            const bool b_above = compare_y(b, x) == CGAL::LARGER;
+            if (a_above == b_above) continue;
+            // The edge crosses the horizontal line through x: count it when to the right.
+            const auto o = orient(a, b, x);
+            if (b_above ? o == CGAL::LEFT_TURN : o == CGAL::RIGHT_TURN) inside = !inside;
+        }
+        return inside ? PointLocation::inside : PointLocation::outside;
+    }
+
+    // The closed segment pq lies in the closed polygon (docs/costs.md has the argument):
+    // no edge crosses pq properly, and at every boundary point on pq (vertices on it, p and
+    // q themselves) the directions along pq are free; with no such contact, pq is inside
+    // iff p is.
+    bool visible(const XP& p, const XP& q) const {
+        if (!valid) return false;
+        if (equal(p, q)) return locate(p) != PointLocation::outside;
+        const Box bpq = join(box_of(p), box_of(q));
+        std::size_t contacts = 0;
+        std::size_t p_edges[4], q_edges[4];
+        std::size_t np = 0, nq = 0;
+        for (std::size_t i = 0; i < size(); ++i) {
+            if (!edge_boxes[i].overlaps(bpq)) continue;
+            const XP& a = R[i];
+            const XP& b = R[next(i)];
+            const auto oa = orient(p, q, a);
+            const auto ob = orient(p, q, b);
+            if (oa == ob && oa != CGAL::COLLINEAR) continue;  // edge strictly on one side
+            const auto op = orient(a, b, p);
+            const auto oq = orient(a, b, q);
+            if (oa != CGAL::COLLINEAR && ob != CGAL::COLLINEAR && op != CGAL::COLLINEAR &&
+                oq != CGAL::COLLINEAR && op != oq)
+                return false;  // proper crossing
+            if (oa == CGAL::COLLINEAR && ordered(p, a, q)) {
+                ++contacts;
+                if (!equal(a, p) && !free_at_vertex(i, p)) return false;
+                if (!equal(a, q) && !free_at_vertex(i, q)) return false;
+            }
+            if (op == CGAL::COLLINEAR && ordered(a, p, b) && !equal(p, a) && !equal(p, b)) {
+                if (np == 4) return false;  // more than four edges through one point: give up
+                p_edges[np++] = i;
+            }
+            if (oq == CGAL::COLLINEAR && ordered(a, q, b) && !equal(q, a) && !equal(q, b)) {
+                if (nq == 4) return false;
+                q_edges[nq++] = i;
+            }
+        }
+        const auto free_from_edges = [&](const std::size_t* edges, std::size_t count, const XP& t) {
+            for (std::size_t k = 0; k < count; ++k)
+                if (orient(R[edges[k]], R[next(edges[k])], t) != CGAL::RIGHT_TURN) return true;
+            return false;
+        };
+        if (np > 0 && !free_from_edges(p_edges, np, q)) return false;
+        if (nq > 0 && !free_from_edges(q_edges, nq, p)) return false;
+        if (contacts == 0 && np == 0 && nq == 0) return locate(p) == PointLocation::inside;
+        return true;
+    }
+
+    // The line from s through vertex v does not enter the polygon's exterior on both sides
+    // of v: only such edges can be part of a shortest path bending at v.
+    bool tangent_at(const XP& s, std::size_t v) const {
+        if (shared[v]) return true;
+        const auto o1 = orient(s, R[v], R[prev(v)]);
+        const auto o2 = orient(s, R[v], R[next(v)]);
+        return !((o1 == CGAL::LEFT_TURN && o2 == CGAL::RIGHT_TURN) ||
+                 (o1 == CGAL::RIGHT_TURN && o2 == CGAL::LEFT_TURN));
+    }
+
+    struct Attachment {
+        std::size_t node;
+        double length;
+    };
+
+    struct Query {
+        XP point;
+        PointLocation location = PointLocation::outside;
+        std::vector<Attachment> attachments;
+    };
+
+    Query prepare(const Site& site) const {
+        Query q;
+        q.point = make_point(site);
+        q.location = locate(q.point);
+        if (q.location == PointLocation::outside) return q;
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            const std::size_t v = nodes[k];
+            if (equal(R[v], q.point)) {
+                q.attachments.push_back({k, 0.0});
+                continue;
+            }
+            if (tangent_at(q.point, v) && visible(q.point, R[v]))
+                q.attachments.push_back({k, distance(q.point.approx, ring[v])});
+        }
+        return q;
+    }
+
+    bool visible(const Query& s, const Query& t) const {
+        if (s.location == PointLocation::outside || t.location == PointLocation::outside) return false;
+        return visible(s.point, t.point);
+    }
+
+    struct Tree {
+        std::vector<double> dist;
+        std::vector<std::size_t> pred;  // node index, or none
+    };
+    static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+
+    Tree dijkstra(const Query& source) const {
+        Tree tree{std::vector<double>(nodes.size(), infinity), std::vector<std::size_t>(nodes.size(), none)};
+        using Entry = std::pair<double, std::size_t>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+        for (const auto& a : source.attachments) {
+            if (a.length < tree.dist[a.node]) {
+                tree.dist[a.node] = a.length;
+                heap.push({a.length, a.node});
+            }
+        }
+        while (!heap.empty()) {
+            const auto [d, k] = heap.top();
+            heap.pop();
+            if (d > tree.dist[k]) continue;
+            for (const auto& [m, w] : adjacency[k]) {
+                if (d + w < tree.dist[m]) {
+                    tree.dist[m] = d + w;
+                    tree.pred[m] = k;
+                    heap.push({d + w, m});
+                }
+            }
+        }
+        return tree;
+    }
+
+    std::optional<PolygonPath> finish(const Query& s, const Query& t, const Tree& tree, bool direct) const {
+        if (s.location == PointLocation::outside || t.location == PointLocation::outside) return std::nullopt;
+        double best = direct ? distance(s.point.approx, t.point.approx) : infinity;
+        std::size_t via = none;
+        for (const auto& a : t.attachments) {
+            const double d = tree.dist[a.node] + a.length;
+            if (d < best) {
+                best = d;
+                via = a.node;
+            }
+        }
+        if (best == infinity) return std::nullopt;
+        PolygonPath path;
+        path.length = best;
+        std::vector<LocalPoint> reversed{t.point.approx};
+        for (std::size_t k = via; k != none; k = tree.pred[k]) {
+            const LocalPoint p = ring[nodes[k]];
+            if (p != reversed.back()) reversed.push_back(p);
+        }
+        if (s.point.approx != reversed.back() || reversed.size() == 1) reversed.push_back(s.point.approx);
+        path.points.assign(reversed.rbegin(), reversed.rend());
+        return path;
+    }
+
+    void build(const std::vector<LocalPoint>& input);
+};
+
+void PolygonShortestPaths::Impl::build(const std::vector<LocalPoint>& input) {
+    for (const auto& p : input)
+        if (ring.empty() || ring.back() != p) ring.push_back(p);
+    while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    if (ring.size() < 3) {
+        ring.clear();
+        return;
+    }
+    std::vector<Point> points;
+    points.reserve(ring.size());
+    for (const auto& p : ring) points.emplace_back(p.x, p.y);
+
+    // Orientation at the lexicographically smallest vertex (a convex hull vertex).
+    std::size_t m = 0;
+    for (std::size_t i = 1; i < ring.size(); ++i)
+        if (CGAL::compare_xy(points[i], points[m]) == CGAL::SMALLER) m = i;
+    auto turn = CGAL::orientation(points[prev(m)], points[m], points[next(m)]);
+    if (turn == CGAL::COLLINEAR) {
+        double twice_area = 0;
+        for (std::size_t i = 0; i < ring.size(); ++i)
+            twice_area += ring[i].x * ring[next(i)].y - ring[next(i)].x * ring[i].y;
+        turn = twice_area > 0 ? CGAL::LEFT_TURN : (twice_area < 0 ? CGAL::RIGHT_TURN : CGAL::COLLINEAR);
+    }
+    bool all_collinear = true;
+    for (std::size_t i = 2; i < ring.size() && all_collinear; ++i)
+        all_collinear = CGAL::collinear(points[0], points[1], points[i]);
+    if (turn == CGAL::COLLINEAR || all_collinear) {
+        ring.clear();
+        return;
+    }
+    if (turn == CGAL::RIGHT_TURN) {
+        std::reverse(ring.begin(), ring.end());
+        std::reverse(points.begin(), points.end());
+    }
+    valid = true;
+    simple = CGAL::is_simple_2(points.begin(), points.end(), Kernel());
+    R.reserve(ring.size());
+    for (const auto& p : ring) R.push_back(make_point(p));
+    for (std::size_t i = 0; i < ring.size(); ++i) edge_boxes.push_back(join(box_of(R[i]), box_of(R[next(i)])));
+
+    // Groups of vertices at the same location (pinches).
+    std::vector<std::size_t> order(ring.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return ring[a].x != ring[b].x ? ring[a].x < ring[b].x : ring[a].y < ring[b].y;
+    });
+    group.assign(ring.size(), 0);
+    shared.assign(ring.size(), false);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        if (k == 0 || ring[order[k]] != ring[order[k - 1]]) group_members.emplace_back();
+        group[order[k]] = static_cast<int>(group_members.size() - 1);
+        group_members.back().push_back(order[k]);
+    }
+    for (std::size_t i = 0; i < ring.size(); ++i) shared[i] = group_members[group[i]].size() > 1;
+
+    // Nodes: reflex vertices, spikes, and one vertex of every shared location.
+    std::vector<bool> group_taken(group_members.size(), false);
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (shared[i]) {
+            if (!group_taken[group[i]]) nodes.push_back(i);
+            group_taken[group[i]] = true;
+            ++reflex;
+            continue;
+        }
+        const Point& u = points[prev(i)];
+        const Point& v = points[i];
+        const Point& w = points[next(i)];
+        const auto o = CGAL::orientation(u, v, w);
+        if (o == CGAL::RIGHT_TURN || (o == CGAL::COLLINEAR && !CGAL::collinear_are_ordered_along_line(u, v, w))) {
+            nodes.push_back(i);
+            ++reflex;
+        }
+    }
+    adjacency.resize(nodes.size());
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+        for (std::size_t b = a + 1; b < nodes.size(); ++b) {
+            const std::size_t va = nodes[a], vb = nodes[b];
+            if (!tangent_at(R[va], vb) || !tangent_at(R[vb], va)) continue;
+            if (!visible(R[va], R[vb])) continue;
+            const double w = distance(ring[va], ring[vb]);
+            adjacency[a].push_back({b, w});
+            adjacency[b].push_back({a, w});
+            ++edge_count;
+        }
+    }
+}
+
+PolygonShortestPaths::PolygonShortestPaths(const std::vector<LocalPoint>& ring) : impl_(std::make_unique<Impl>()) {
+    impl_->build(ring);
+}
+PolygonShortestPaths::~PolygonShortestPaths() = default;
+PolygonShortestPaths::PolygonShortestPaths(PolygonShortestPaths&&) noexcept = default;
+PolygonShortestPaths& PolygonShortestPaths::operator=(PolygonShortestPaths&&) noexcept = default;
+
+bool PolygonShortestPaths::valid() const noexcept { return impl_->valid; }
+bool PolygonShortestPaths::is_simple() const noexcept { return impl_->simple; }
+const std::vector<LocalPoint>& PolygonShortestPaths::ring() const noexcept { return impl_->ring; }
+std::size_t PolygonShortestPaths::reflex_vertex_count() const noexcept { return impl_->reflex; }
+std::size_t PolygonShortestPaths::visibility_edge_count() const noexcept { return impl_->edge_count; }
+
+PointLocation PolygonShortestPaths::locate(const Site& site) const { return impl_->locate(make_point(site)); }
+
+bool PolygonShortestPaths::visible(const Site& from, const Site& to) const {
+    return impl_->visible(make_point(from), make_point(to));
+}
+
+std::optional<PolygonPath> PolygonShortestPaths::shortest_path(const Site& from, const Site& to) const {
+    return shortest_paths(from, {to}).front();
+}
+
+std::vector<std::optional<PolygonPath>> PolygonShortestPaths::shortest_paths(
+    const Site& from, const std::vector<Site>& targets) const {
+    const auto& im = *impl_;
+    const auto source = im.prepare(from);
+    std::vector<std::optional<PolygonPath>> result;
+    result.reserve(targets.size());
+    if (source.location == PointLocation::outside) {
+        result.resize(targets.size());
+        return result;
+    }
+    const auto tree = im.dijkstra(source);
+    for (const auto& target : targets) {
+        const auto t = im.prepare(target);
+        result.push_back(im.finish(source, t, tree, im.visible(source, t)));
+    }
+    return result;
+}
+
+std::vector<std::optional<PolygonPath>> PolygonShortestPaths::all_pairs(const std::vector<Site>& sites) const {
+    const auto& im = *impl_;
+    const std::size_t n = sites.size();
+    std::vector<Impl::Query> queries;
+    queries.reserve(n);
+    for (const auto& site : sites) queries.push_back(im.prepare(site));
+    std::vector<std::optional<PolygonPath>> result(n * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (queries[i].location == PointLocation::outside) continue;
+        const auto tree = im.dijkstra(queries[i]);
+        for (std::size_t j = i; j < n; ++j) {
+            const bool direct = i == j || im.visible(queries[i], queries[j]);
+            auto path = im.finish(queries[i], queries[j], tree, direct);
+            if (path && j != i) {
+                PolygonPath back{path->length, {path->points.rbegin(), path->points.rend()}};
+                result[j * n + i] = std::move(back);
+            }
+            result[i * n + j] = std::move(path);
+        }
+    }
+    return result;
+}
+
+}  // namespace osmag::geometry

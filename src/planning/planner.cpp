@@ -1,0 +1,1116 @@
+// The planner: point location, passage graph, flat and hierarchical A*, path assembly.
+#include "osmag/planning/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+
+#include "osmag/geometry/polygon.hpp"
+#include "osmag/geometry/shortest_path.hpp"
+#include "refine.hpp"
+
+namespace osmag::planning {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t none = model::no_index;
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::string format_m(double value) {
+    std::ostringstream s;
+    s.precision(2);
+    s << std::fixed << value;
+    return s.str();
+}
+
+std::string describe_area(const model::AreaGraph& graph, AreaIndex area) {
+    const auto& a = graph.area(area);
+    std::string text = a.ref().str();
+    if (!a.name.empty()) text += " (" + a.name + ")";
+    return text;
+}
+
+/// The level a passage is crossed at: its own `level`, else the level its two areas
+/// share, else the level of the area that is not a stairs/elevator, else 0.
+double passage_level(const model::AreaGraph& graph, const model::Passage& p) {
+    if (!p.levels.empty()) return p.levels.lowest();
+    const model::Area* from = p.from.resolved() ? &graph.area(p.from.target) : nullptr;
+    const model::Area* to = p.to.resolved() ? &graph.area(p.to.target) : nullptr;
+    if (from && to) {
+        for (double level : from->levels.values())
+            if (to->levels.contains(level)) return level;
+        const auto vertical = [](const model::Area* a) {
+            return a->type == model::AreaType::stairs || a->type == model::AreaType::elevator;
+        };
+        if (vertical(from) && !to->levels.empty()) return to->levels.lowest();
+        if (!from->levels.empty()) return from->levels.lowest();
+        if (!to->levels.empty()) return to->levels.lowest();
+    }
+    if (from && !from->levels.empty()) return from->levels.lowest();
+    if (to && !to->levels.empty()) return to->levels.lowest();
+    return 0.0;
+}
+
+/// A uniform grid of area bounding boxes for one level.
+struct LevelIndex {
+    geometry::Box box;
+    double cell = 1.0;
+    std::size_t columns = 1, rows = 1;
+    std::vector<std::vector<AreaIndex>> cells;
+    std::vector<AreaIndex> members;
+
+    std::size_t clamp_column(double x) const {
+        const double c = std::floor((x - box.min_x) / cell);
+        return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(columns - 1)));
+    }
+    std::size_t clamp_row(double y) const {
+        const double r = std::floor((y - box.min_y) / cell);
+        return static_cast<std::size_t>(std::clamp(r, 0.0, static_cast<double>(rows - 1)));
+    }
+};
+
+/// A point inside (or on) the ring near `p`: the nearest boundary point pushed inward by
+/// growing steps until the exact test accepts it. nullopt when none is found.
+std::optional<LocalPoint> snap_inside(const std::vector<LocalPoint>& ring, LocalPoint p) {
+    const std::size_t n = ring.size();
+    if (n < 3) return std::nullopt;
+    std::size_t best_edge = 0;
+    double best = infinity;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = geometry::distance_to_segment(ring[i], ring[(i + 1) % n], p);
+        if (d < best) best = d, best_edge = i;
+    }
+    const LocalPoint a = ring[best_edge], b = ring[(best_edge + 1) % n];
+    const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
+    LocalPoint q = a;
+    if (len > 0) {
+        const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (len * len), 0.0, 1.0);
+        q = {a.x + t * dx, a.y + t * dy};
+    }
+    // Interior on the left of a counter-clockwise ring's edges.
+    const double sign = geometry::signed_area(ring) >= 0 ? 1.0 : -1.0;
+    const double nx = len > 0 ? -dy / len * sign : 0.0, ny = len > 0 ? dx / len * sign : 0.0;
+    if (geometry::locate(ring, q) != geometry::Side::outside) return q;
+    for (double step = 1e-12; step <= 1e-6; step *= 4) {
+        const LocalPoint c{q.x + nx * step, q.y + ny * step};
+        if (geometry::locate(ring, c) != geometry::Side::outside) return c;
+    }
+    return std::nullopt;
+}
+
+/// How a search node was reached.
+enum class Via : std::uint8_t { none, start, edge, summary, goal, direct };
+
+struct Parent {
+    std::uint32_t node = none;
+    Via via = Via::none;
+    std::uint32_t a = 0, b = 0, c = 0;  // edge: edge id; summary: (area, i, j); start/goal: position
+};
+
+/// One step of a route inside one leaf area, between two passages (positions in its table).
+struct Hop {
+    AreaIndex area;
+    std::size_t i, j;
+};
+
+}  // namespace
+
+struct Planner::Impl {
+    const model::AreaGraph* graph = nullptr;
+    costs::TraversalCosts costs;
+    std::shared_ptr<const CostModel> model;
+    PlannerOptions options;
+    PlannerStats stats;
+    Diagnostics diagnostics;
+
+    // Per area.
+    std::vector<const costs::AreaCosts*> table;  // free-space leaves only
+    std::vector<bool> allowed;
+    std::vector<int> blocked;                    // 1 when blocked itself
+    std::vector<int> dirty;                      // blocked elements inside (hierarchy bypass)
+    std::vector<double> size_m2;
+    std::vector<std::uint32_t> component;        // of the usable passage graph, per leaf
+
+    // Per passage.
+    std::vector<double> z, level;
+    std::vector<LocalPoint> crossing;
+    std::vector<bool> usable;
+    std::vector<double> penalty;
+    std::vector<int> passage_blocked;
+
+    // Flat graph (CSR): edge e from passage u: target, cost, area, positions.
+    std::vector<std::uint32_t> edge_begin;
+    struct Edge {
+        PassageIndex to;
+        AreaIndex area;
+        std::uint32_t i, j;
+        double cost;
+    };
+    std::vector<Edge> edges;
+    double lower_bound = 0.0;
+
+    // Hierarchy: per non-leaf area, its boundary passages (sorted) and the costs between them.
+    struct Summary {
+        bool valid = false;
+        std::vector<PassageIndex> boundary;    // sorted
+        std::vector<double> cost;              // |B|², infinity when unreachable
+        // The child-level route of each pair: hops [offset[k], offset[k+1]) of `hops`,
+        // each (passage reached, child area used).
+        std::vector<std::uint32_t> offset;
+        std::vector<std::pair<PassageIndex, AreaIndex>> hops;
+        std::size_t position(PassageIndex p) const {
+            const auto it = std::lower_bound(boundary.begin(), boundary.end(), p);
+            return (it != boundary.end() && *it == p) ? static_cast<std::size_t>(it - boundary.begin())
+                                                      : boundary.size();
+        }
+    };
+    std::vector<Summary> summaries;
+
+    std::map<double, LevelIndex> level_index;
+    LevelIndex levelless;  // free-space leaves without a level: on every level
+
+    // Query scratch (plan() is serialised by `mutex`).
+    mutable std::mutex mutex;
+    mutable std::vector<double> g;
+    mutable std::vector<std::uint32_t> stamp;
+    mutable std::vector<Parent> parent;
+    mutable std::vector<std::uint32_t> goal_stamp;
+    mutable std::vector<double> goal_cost;
+    mutable std::vector<std::uint32_t> goal_position;
+    mutable std::vector<std::uint32_t> open_stamp;  // per area: holds start or goal
+    mutable std::uint32_t generation = 0;
+    mutable std::unordered_map<AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons;
+
+    void build(bool compute_costs);
+    void evaluate_model();
+    void build_graph();
+    void build_components();
+    void build_index();
+    void build_hierarchy();
+    void mark_dirty(AreaIndex area, int delta);
+
+    const geometry::PolygonShortestPaths& polygon(AreaIndex area) const;
+    Location locate(const PlacePoint& point) const;
+    PlanResult plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const;
+    void expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const;
+    Hop leaf_hop(AreaIndex area, PassageIndex from, PassageIndex to) const;
+    bool area_usable(AreaIndex a) const { return table[a] && allowed[a] && !blocked[a]; }
+    bool passage_open(PassageIndex p) const { return usable[p] && !passage_blocked[p]; }
+    double segment_cost(AreaIndex area, double horizontal, double rise) const {
+        return model->segment_cost(*graph, area, {horizontal, rise}).value_or(infinity);
+    }
+};
+
+// --- Building -------------------------------------------------------------------------
+
+void Planner::Impl::build(bool compute_costs) {
+    auto t0 = std::chrono::steady_clock::now();
+    if (compute_costs) {
+        costs::CostOptions cost_options;
+        cost_options.radius = model->radius_m();
+        costs.compute(*graph, cost_options);
+    }
+    stats.costs_ms = compute_costs ? elapsed_ms(t0) : 0.0;
+    const std::size_t na = graph->areas().size(), np = graph->passages().size();
+    table.assign(na, nullptr);
+    blocked.assign(na, 0);
+    dirty.assign(na, 0);
+    size_m2.assign(na, 0.0);
+    for (const auto& area : graph->areas()) {
+        if (area.is_leaf() && model::is_free_space(area.type)) table[area.index] = costs.find(area.index);
+        if (area.polygon.size() >= 3) size_m2[area.index] = std::abs(geometry::signed_area(area.polygon));
+    }
+    passage_blocked.assign(np, 0);
+    z.assign(np, 0.0);
+    level.assign(np, 0.0);
+    crossing.assign(np, LocalPoint{});
+    for (const auto& p : graph->passages()) {
+        level[p.index] = passage_level(*graph, p);
+        z[p.index] = graph->elevation(level[p.index]);
+    }
+    for (const auto* t : table) {
+        if (!t) continue;
+        for (std::size_t i = 0; i < t->size(); ++i) crossing[t->passages[i]] = t->crossing_points[i];
+    }
+    build_index();
+    t0 = std::chrono::steady_clock::now();
+    evaluate_model();
+    build_graph();
+    build_components();
+    stats.graph_ms = elapsed_ms(t0);
+    t0 = std::chrono::steady_clock::now();
+    if (options.hierarchy) build_hierarchy();
+    stats.hierarchy_ms = elapsed_ms(t0);
+
+    g.assign(np + 1, infinity);
+    stamp.assign(np + 1, 0);
+    parent.assign(np + 1, Parent{});
+    goal_stamp.assign(np, 0);
+    goal_cost.assign(np, infinity);
+    goal_position.assign(np, 0);
+    open_stamp.assign(na, 0);
+}
+
+void Planner::Impl::evaluate_model() {
+    const std::size_t na = graph->areas().size(), np = graph->passages().size();
+    allowed.assign(na, false);
+    for (AreaIndex a = 0; a < na; ++a) allowed[a] = table[a] && model->area_allowed(*graph, a);
+    usable.assign(np, false);
+    penalty.assign(np, 0.0);
+    const double radius = model->radius_m();
+    for (const auto& p : graph->passages()) {
+        const auto cost = model->passage_cost(*graph, p.index);
+        if (!cost || p.points.size() < 2) continue;
+        // A robot of radius R fits through a passage at least 2R wide (end to end).
+        if (radius > 0 && std::hypot(p.points.back().x - p.points.front().x,
+                                     p.points.back().y - p.points.front().y) < 2 * radius)
+            continue;
+        usable[p.index] = true;
+        penalty[p.index] = std::max(0.0, *cost);
+    }
+    lower_bound = std::max(0.0, model->lower_bound_per_metre());
+}
+
+void Planner::Impl::build_graph() {
+    const std::size_t np = graph->passages().size();
+    std::vector<std::vector<Edge>> out(np);
+    std::size_t leaf_count = 0;
+    for (AreaIndex a = 0; a < table.size(); ++a) {
+        const auto* t = table[a];
+        if (!t) continue;
+        ++leaf_count;
+        if (!allowed[a]) continue;
+        const std::size_t n = t->size();
+        for (std::size_t i = 0; i < n; ++i) {
+            const PassageIndex u = t->passages[i];
+            if (!usable[u] || !t->passage_status[i].empty()) continue;
+            for (std::size_t j = 0; j < n; ++j) {
+                const PassageIndex v = t->passages[j];
+                if (i == j || !usable[v] || !t->passage_status[j].empty()) continue;
+                const auto h = t->cost(i, j);
+                if (!h) continue;
+                const double c = segment_cost(a, *h, z[v] - z[u]);
+                if (!std::isfinite(c)) continue;
+                out[u].push_back({v, a, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
+                                  c + penalty[v]});
+            }
+        }
+    }
+    edge_begin.assign(np + 1, 0);
+    edges.clear();
+    for (std::size_t u = 0; u < np; ++u) {
+        edge_begin[u] = static_cast<std::uint32_t>(edges.size());
+        edges.insert(edges.end(), out[u].begin(), out[u].end());
+    }
+    edge_begin[np] = static_cast<std::uint32_t>(edges.size());
+    stats.leaf_areas = leaf_count;
+    stats.edges = edges.size();
+    stats.usable_passages = 0;
+    for (std::size_t p = 0; p < np; ++p) stats.usable_passages += (edge_begin[p + 1] > edge_begin[p]) ? 1 : 0;
+}
+
+void Planner::Impl::build_components() {
+    // Union-find over leaves: two leaves are joined when a usable passage leads from one to
+    // the other through the graph (an edge u→v in leaf a joins a to the sides of u and v).
+    const std::size_t na = graph->areas().size();
+    std::vector<std::uint32_t> up(na);
+    std::iota(up.begin(), up.end(), 0u);
+    const auto find = [&](std::uint32_t x) {
+        while (up[x] != x) x = up[x] = up[up[x]];
+        return x;
+    };
+    for (const auto& p : graph->passages()) {
+        if (!usable[p.index] || !p.from.resolved() || !p.to.resolved()) continue;
+        const AreaIndex a = p.from.target, b = p.to.target;
+        if (!table[a] || !table[b] || !allowed[a] || !allowed[b]) continue;
+        const auto pa = table[a]->position(p.index), pb = table[b]->position(p.index);
+        if (!pa || !pb || !table[a]->passage_status[*pa].empty() || !table[b]->passage_status[*pb].empty())
+            continue;
+        up[find(a)] = find(b);
+    }
+    component.assign(na, none);
+    for (AreaIndex a = 0; a < na; ++a)
+        if (table[a]) component[a] = find(a);
+}
+
+void Planner::Impl::build_index() {
+    std::map<double, std::vector<AreaIndex>> by_level;
+    std::vector<AreaIndex> without_level;
+    for (AreaIndex a = 0; a < table.size(); ++a) {
+        if (!table[a] || graph->area(a).polygon.size() < 3) continue;
+        const auto& levels = graph->area(a).levels;
+        if (levels.empty()) without_level.push_back(a);
+        for (double l : levels.values()) by_level[l].push_back(a);
+    }
+    const auto make = [&](const std::vector<AreaIndex>& members) {
+        LevelIndex index;
+        index.members = members;
+        for (AreaIndex a : members) {
+            const auto box = geometry::bounding_box(graph->area(a).polygon);
+            if (index.box.empty()) index.box = box;
+            index.box.min_x = std::min(index.box.min_x, box.min_x);
+            index.box.min_y = std::min(index.box.min_y, box.min_y);
+            index.box.max_x = std::max(index.box.max_x, box.max_x);
+            index.box.max_y = std::max(index.box.max_y, box.max_y);
+        }
+        if (members.empty()) return index;
+        const double w = std::max(index.box.max_x - index.box.min_x, 1e-9);
+        const double h = std::max(index.box.max_y - index.box.min_y, 1e-9);
+        // About one area per cell on average.
+        index.cell = std::max(std::sqrt(w * h / static_cast<double>(members.size())), 1e-6);
+        index.columns = std::min<std::size_t>(static_cast<std::size_t>(w / index.cell) + 1, 4096);
+        index.rows = std::min<std::size_t>(static_cast<std::size_t>(h / index.cell) + 1, 4096);
+        index.cell = std::max(w / static_cast<double>(index.columns), h / static_cast<double>(index.rows)) * (1 + 1e-12);
+        index.cells.assign(index.columns * index.rows, {});
+        for (AreaIndex a : members) {
+            const auto box = geometry::bounding_box(graph->area(a).polygon);
+            for (std::size_t r = index.clamp_row(box.min_y); r <= index.clamp_row(box.max_y); ++r)
+                for (std::size_t c = index.clamp_column(box.min_x); c <= index.clamp_column(box.max_x); ++c)
+                    index.cells[r * index.columns + c].push_back(a);
+        }
+        return index;
+    };
+    level_index.clear();
+    for (const auto& [l, members] : by_level) level_index.emplace(l, make(members));
+    levelless = make(without_level);
+}
+
+void Planner::Impl::mark_dirty(AreaIndex area, int delta) {
+    for (AreaIndex a = area; a != none; a = graph->area(a).parent) dirty[a] += delta;
+}
+
+/// Boundary passages of every non-leaf area, then their tables bottom-up from the
+/// children's: a Dijkstra from each boundary passage over the child-level graph (leaf
+/// children's cost tables, non-leaf children's boundary tables).
+void Planner::Impl::build_hierarchy() {
+    const std::size_t na = graph->areas().size(), np = graph->passages().size();
+    summaries.assign(na, Summary{});
+    stats.hierarchy_areas = 0;
+    stats.boundary_pairs = 0;
+    std::vector<std::vector<PassageIndex>> boundary(na);
+    std::vector<std::uint32_t> mark(na, 0);
+    std::uint32_t tick = 0;
+    for (const auto& p : graph->passages()) {
+        if (!usable[p.index] || !p.from.resolved() || !p.to.resolved()) continue;
+        const AreaIndex a = p.from.target, b = p.to.target;
+        if (!table[a] || !table[b] || !allowed[a] || !allowed[b] || a == b) continue;
+        if (edge_begin[p.index] == edge_begin[p.index + 1]) continue;
+        ++tick;
+        for (AreaIndex x = graph->area(b).parent; x != none; x = graph->area(x).parent) mark[x] = tick;
+        for (AreaIndex x = graph->area(a).parent; x != none; x = graph->area(x).parent)
+            if (mark[x] != tick) boundary[x].push_back(p.index);
+        ++tick;
+        for (AreaIndex x = graph->area(a).parent; x != none; x = graph->area(x).parent) mark[x] = tick;
+        for (AreaIndex x = graph->area(b).parent; x != none; x = graph->area(x).parent)
+            if (mark[x] != tick) boundary[x].push_back(p.index);
+    }
+    // Post-order over the forest (children before parents).
+    std::vector<AreaIndex> order;
+    {
+        std::vector<std::pair<AreaIndex, std::size_t>> stack;
+        for (AreaIndex root : graph->roots()) {
+            stack.push_back({root, 0});
+            while (!stack.empty()) {
+                auto& [a, k] = stack.back();
+                const auto& children = graph->area(a).children;
+                if (k < children.size()) {
+                    const AreaIndex c = children[k++];
+                    stack.push_back({c, 0});
+                } else {
+                    order.push_back(a);
+                    stack.pop_back();
+                }
+            }
+        }
+    }
+    std::vector<std::uint32_t> local(np, none);
+    std::vector<PassageIndex> nodes;
+    struct LocalEdge {
+        std::uint32_t to;
+        AreaIndex via;
+        double cost;
+    };
+    std::vector<std::vector<LocalEdge>> adjacency;
+    std::vector<double> dist;
+    std::vector<std::uint32_t> prev;
+    std::vector<AreaIndex> prev_via;
+    for (AreaIndex m : order) {
+        const auto& area = graph->area(m);
+        if (area.is_leaf()) continue;
+        auto& s = summaries[m];
+        auto& b = boundary[m];
+        std::sort(b.begin(), b.end());
+        b.erase(std::unique(b.begin(), b.end()), b.end());
+        s.boundary = b;
+        s.valid = true;
+        ++stats.hierarchy_areas;
+        const std::size_t nb = b.size();
+        s.cost.assign(nb * nb, infinity);
+        s.offset.assign(nb * nb + 1, 0);
+        if (nb == 0) continue;
+        // The child-level graph.
+        nodes.clear();
+        adjacency.clear();
+        const auto node_of = [&](PassageIndex p) {
+            if (local[p] == none) {
+                local[p] = static_cast<std::uint32_t>(nodes.size());
+                nodes.push_back(p);
+                adjacency.emplace_back();
+            }
+            return local[p];
+        };
+        for (PassageIndex p : b) node_of(p);
+        for (AreaIndex c : area.children) {
+            if (graph->area(c).is_leaf()) {
+                if (!table[c] || !allowed[c]) continue;
+                const auto* t = table[c];
+                for (std::size_t i = 0; i < t->size(); ++i) {
+                    const PassageIndex u = t->passages[i];
+                    for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
+                        if (edges[e].area != c) continue;
+                        const auto lu = node_of(u), lv = node_of(edges[e].to);
+                        adjacency[lu].push_back({lv, c, edges[e].cost});
+                    }
+                }
+            } else {
+                const auto& cs = summaries[c];
+                const std::size_t nc = cs.boundary.size();
+                for (std::size_t i = 0; i < nc; ++i)
+                    for (std::size_t j = 0; j < nc; ++j) {
+                        if (i == j || !std::isfinite(cs.cost[i * nc + j])) continue;
+                        const auto lu = node_of(cs.boundary[i]), lv = node_of(cs.boundary[j]);
+                        adjacency[lu].push_back({lv, c, cs.cost[i * nc + j]});
+                    }
+            }
+        }
+        const std::size_t nn = nodes.size();
+        std::vector<std::vector<std::pair<PassageIndex, AreaIndex>>> routes(nb * nb);
+        for (std::size_t i = 0; i < nb; ++i) {
+            dist.assign(nn, infinity);
+            prev.assign(nn, none);
+            prev_via.assign(nn, none);
+            using Item = std::pair<double, std::uint32_t>;
+            std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+            dist[i] = 0.0;  // boundary passages were numbered first
+            queue.push({0.0, static_cast<std::uint32_t>(i)});
+            while (!queue.empty()) {
+                const auto [d, u] = queue.top();
+                queue.pop();
+                if (d > dist[u]) continue;
+                for (const auto& e : adjacency[u]) {
+                    const double nd = d + e.cost;
+                    if (nd < dist[e.to]) {
+                        dist[e.to] = nd;
+                        prev[e.to] = u;
+                        prev_via[e.to] = e.via;
+                        queue.push({nd, e.to});
+                    }
+                }
+            }
+            for (std::size_t j = 0; j < nb; ++j) {
+                if (i == j || !std::isfinite(dist[j])) continue;
+                s.cost[i * nb + j] = dist[j];
+                auto& route = routes[i * nb + j];
+                for (std::uint32_t x = static_cast<std::uint32_t>(j); x != i; x = prev[x])
+                    route.push_back({nodes[x], prev_via[x]});
+                std::reverse(route.begin(), route.end());
+            }
+            if (std::isfinite(dist[i])) s.cost[i * nb + i] = 0.0;
+        }
+        for (std::size_t k = 0; k < nb * nb; ++k) {
+            s.offset[k] = static_cast<std::uint32_t>(s.hops.size());
+            s.hops.insert(s.hops.end(), routes[k].begin(), routes[k].end());
+            if (std::isfinite(s.cost[k])) ++stats.boundary_pairs;
+        }
+        s.offset[nb * nb] = static_cast<std::uint32_t>(s.hops.size());
+        for (PassageIndex p : nodes) local[p] = none;
+    }
+}
+
+const geometry::PolygonShortestPaths& Planner::Impl::polygon(AreaIndex area) const {
+    auto& slot = polygons[area];
+    if (!slot) slot = std::make_unique<geometry::PolygonShortestPaths>(graph->area(area).polygon);
+    return *slot;
+}
+
+// --- Point location ----------------------------------------------------------------------
+
+Location Planner::Impl::locate(const PlacePoint& point) const {
+    Location result;
+    const LocalPoint p{point.x, point.y};
+    const auto found_level = level_index.find(point.level);
+    double best_size = infinity;
+    const auto consider = [&](const LevelIndex& index) {
+        if (index.members.empty()) return;
+        if (p.x < index.box.min_x || p.x > index.box.max_x || p.y < index.box.min_y || p.y > index.box.max_y)
+            return;
+        const auto& cell = index.cells[index.clamp_row(p.y) * index.columns + index.clamp_column(p.x)];
+        for (AreaIndex a : cell) {
+            const auto& area = graph->area(a);
+            const auto box = geometry::bounding_box(area.polygon);
+            if (p.x < box.min_x || p.x > box.max_x || p.y < box.min_y || p.y > box.max_y) continue;
+            const auto side = geometry::locate(area.polygon, p);
+            if (side == geometry::Side::outside) continue;
+            const bool better = size_m2[a] < best_size ||
+                                (size_m2[a] == best_size && area.way_id < graph->area(result.area).way_id);
+            if (better) {
+                best_size = size_m2[a];
+                result.found = true;
+                result.area = a;
+                result.on_boundary = side == geometry::Side::on_boundary;
+            }
+        }
+    };
+    if (found_level != level_index.end()) consider(found_level->second);
+    consider(levelless);
+    result.point = p;
+    if (result.found) return result;
+    if (options.snap_distance_m > 0) {
+        const double tol = options.snap_distance_m;
+        std::vector<std::pair<double, AreaIndex>> near;
+        const auto gather = [&](const LevelIndex& index) {
+            if (index.members.empty()) return;
+            if (p.x < index.box.min_x - tol || p.x > index.box.max_x + tol || p.y < index.box.min_y - tol ||
+                p.y > index.box.max_y + tol)
+                return;
+            for (std::size_t r = index.clamp_row(p.y - tol); r <= index.clamp_row(p.y + tol); ++r)
+                for (std::size_t c = index.clamp_column(p.x - tol); c <= index.clamp_column(p.x + tol); ++c)
+                    for (AreaIndex a : index.cells[r * index.columns + c]) {
+                        const double d = geometry::distance_to_boundary(graph->area(a).polygon, p);
+                        if (d <= tol) near.push_back({d, a});
+                    }
+        };
+        if (found_level != level_index.end()) gather(found_level->second);
+        gather(levelless);
+        std::sort(near.begin(), near.end(), [&](const auto& x, const auto& y) {
+            if (x.first != y.first) return x.first < y.first;
+            if (size_m2[x.second] != size_m2[y.second]) return size_m2[x.second] < size_m2[y.second];
+            return graph->area(x.second).way_id < graph->area(y.second).way_id;
+        });
+        for (const auto& [d, a] : near) {
+            if (const auto inside = snap_inside(graph->area(a).polygon, p)) {
+                result.found = true;
+                result.area = a;
+                result.point = *inside;
+                result.snapped = true;
+                result.on_boundary = geometry::locate(graph->area(a).polygon, *inside) == geometry::Side::on_boundary;
+                return result;
+            }
+        }
+    }
+    // The nearest free-space leaf of that level, for the message.
+    double best = infinity;
+    const auto nearest = [&](const LevelIndex& index) {
+        for (AreaIndex a : index.members) {
+            const double d = geometry::distance_to_boundary(graph->area(a).polygon, p);
+            if (d < best) best = d, result.nearest = a;
+        }
+    };
+    if (found_level != level_index.end()) nearest(found_level->second);
+    nearest(levelless);
+    std::ostringstream m;
+    m << "(" << format_m(point.x) << ", " << format_m(point.y) << ") on level "
+      << model::level_to_string(point.level) << " is in no free-space area";
+    if (result.nearest != none)
+        m << "; the nearest is " << describe_area(*graph, result.nearest) << " at " << format_m(best) << " m";
+    else
+        m << "; the map has no free-space area on that level";
+    result.nearest_distance_m = result.nearest != none ? best : 0.0;
+    result.message = m.str();
+    return result;
+}
+
+// --- Search ------------------------------------------------------------------------------
+
+Hop Planner::Impl::leaf_hop(AreaIndex area, PassageIndex from, PassageIndex to) const {
+    const auto* t = table[area];
+    return {area, *t->position(from), *t->position(to)};
+}
+
+void Planner::Impl::expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const {
+    const auto& s = summaries[area];
+    const std::size_t nb = s.boundary.size();
+    const std::size_t k = i * nb + j;
+    PassageIndex from = s.boundary[i];
+    for (std::uint32_t h = s.offset[k]; h < s.offset[k + 1]; ++h) {
+        const auto [to, via] = s.hops[h];
+        if (graph->area(via).is_leaf()) {
+            hops.push_back(leaf_hop(via, from, to));
+        } else {
+            const auto& cs = summaries[via];
+            expand_summary(via, cs.position(from), cs.position(to), hops);
+        }
+        from = to;
+    }
+}
+
+namespace {
+
+double length_2d(const std::vector<LocalPoint>& points) {
+    double total = 0.0;
+    for (std::size_t k = 1; k < points.size(); ++k)
+        total += std::hypot(points[k].x - points[k - 1].x, points[k].y - points[k - 1].y);
+    return total;
+}
+
+/// Appends the 3D points of a leg: level changes at the middle (elevator-like) or along
+/// the whole leg (stairs).
+void append_leg_points(const Leg& leg, double level_enter, double level_exit, bool stairs,
+                       std::vector<PathPoint>& out) {
+    const auto push = [&](LocalPoint p, double z, double level) {
+        PathPoint q{p.x, p.y, z, level};
+        if (!out.empty() && out.back().x == q.x && out.back().y == q.y && out.back().z == q.z) return;
+        out.push_back(q);
+    };
+    const auto& pts = leg.points;
+    if (pts.empty()) return;
+    const double total = length_2d(pts);
+    if (leg.z_enter == leg.z_exit) {
+        for (const auto& p : pts) push(p, leg.z_enter, level_enter);
+        return;
+    }
+    if (stairs && total > 0) {
+        double run = 0.0;
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+            if (k > 0) run += std::hypot(pts[k].x - pts[k - 1].x, pts[k].y - pts[k - 1].y);
+            const double t = run / total;
+            push(pts[k], leg.z_enter + t * (leg.z_exit - leg.z_enter), t < 0.5 ? level_enter : level_exit);
+        }
+        return;
+    }
+    // Elevator-like: ride at the point halfway along the leg.
+    double run = 0.0;
+    bool rode = false;
+    push(pts[0], leg.z_enter, level_enter);
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+        const double step = std::hypot(pts[k].x - pts[k - 1].x, pts[k].y - pts[k - 1].y);
+        if (!rode && run + step >= total / 2) {
+            const double t = step > 0 ? (total / 2 - run) / step : 0.0;
+            const LocalPoint mid{pts[k - 1].x + t * (pts[k].x - pts[k - 1].x),
+                                 pts[k - 1].y + t * (pts[k].y - pts[k - 1].y)};
+            push(mid, leg.z_enter, level_enter);
+            push(mid, leg.z_exit, level_exit);
+            rode = true;
+        }
+        push(pts[k], rode ? leg.z_exit : leg.z_enter, rode ? level_exit : level_enter);
+        run += step;
+    }
+    if (!rode) push(pts.back(), leg.z_exit, level_exit);
+}
+
+}  // namespace
+
+PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const {
+    PlanResult result;
+    result.start = locate(start);
+    result.goal = locate(goal);
+    if (!result.start.found) {
+        result.reason = reason::start_outside;
+        result.message = "start " + result.start.message;
+        return result;
+    }
+    if (!result.goal.found) {
+        result.reason = reason::goal_outside;
+        result.message = "goal " + result.goal.message;
+        return result;
+    }
+    const AreaIndex sa = result.start.area, ga = result.goal.area;
+    if (!area_usable(sa)) {
+        result.reason = reason::start_forbidden;
+        result.message = "the start area " + describe_area(*graph, sa) +
+                         (blocked[sa] ? " is blocked" : " is forbidden for this robot");
+        return result;
+    }
+    if (!area_usable(ga)) {
+        result.reason = reason::goal_forbidden;
+        result.message = "the goal area " + describe_area(*graph, ga) +
+                         (blocked[ga] ? " is blocked" : " is forbidden for this robot");
+        return result;
+    }
+    const double zs = graph->elevation(start.level), zg = graph->elevation(goal.level);
+    const LocalPoint ps = result.start.point, pg = result.goal.point;
+    const auto start_paths = costs.from_point(sa, ps);
+    const auto goal_paths = costs.from_point(ga, pg);
+    const auto* st = table[sa];
+    const auto* gt = table[ga];
+
+    if (++generation == 0) {
+        std::fill(stamp.begin(), stamp.end(), 0);
+        std::fill(goal_stamp.begin(), goal_stamp.end(), 0);
+        std::fill(open_stamp.begin(), open_stamp.end(), 0);
+        generation = 1;
+    }
+    const std::uint32_t gen = generation;
+    const std::uint32_t goal_node = static_cast<std::uint32_t>(graph->passages().size());
+    const bool hierarchical = mode == SearchMode::hierarchical && options.hierarchy && !summaries.empty();
+    result.hierarchical = hierarchical;
+    if (hierarchical) {
+        for (AreaIndex x = sa; x != none; x = graph->area(x).parent) open_stamp[x] = gen;
+        for (AreaIndex x = ga; x != none; x = graph->area(x).parent) open_stamp[x] = gen;
+    }
+    const auto heuristic = [&](std::uint32_t node) {
+        if (node == goal_node || lower_bound == 0.0) return 0.0;
+        const double dx = crossing[node].x - pg.x, dy = crossing[node].y - pg.y, dz = z[node] - zg;
+        return lower_bound * std::sqrt(dx * dx + dy * dy + dz * dz);
+    };
+    struct Item {
+        double f, g;
+        std::uint32_t node;
+        bool operator>(const Item& other) const { return f > other.f || (f == other.f && node > other.node); }
+    };
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    const auto relax = [&](std::uint32_t node, double cost, Parent from) {
+        if (stamp[node] != gen) {
+            stamp[node] = gen;
+            g[node] = infinity;
+        }
+        if (cost < g[node]) {
+            g[node] = cost;
+            parent[node] = from;
+            queue.push({cost + heuristic(node), cost, node});
+        }
+    };
+    // Goal side: the cost from each passage of the goal area to the goal point.
+    for (std::size_t i = 0; i < gt->size(); ++i) {
+        const PassageIndex p = gt->passages[i];
+        if (!goal_paths[i] || !passage_open(p) || !gt->passage_status[i].empty()) continue;
+        const double c = segment_cost(ga, goal_paths[i]->length, zg - z[p]);
+        if (!std::isfinite(c)) continue;
+        goal_stamp[p] = gen;
+        goal_cost[p] = c;
+        goal_position[p] = static_cast<std::uint32_t>(i);
+    }
+    bool start_connected = false;
+    for (std::size_t i = 0; i < st->size(); ++i) {
+        const PassageIndex p = st->passages[i];
+        if (!start_paths[i] || !passage_open(p) || !st->passage_status[i].empty()) continue;
+        const double c = segment_cost(sa, start_paths[i]->length, z[p] - zs);
+        if (!std::isfinite(c)) continue;
+        start_connected = true;
+        relax(p, c + penalty[p], {none, Via::start, static_cast<std::uint32_t>(i), 0, 0});
+    }
+    std::optional<geometry::PolygonPath> direct;
+    if (sa == ga) {
+        direct = polygon(sa).shortest_path(geometry::Site::point(ps), geometry::Site::point(pg));
+        if (direct) {
+            const double c = segment_cost(sa, direct->length, zg - zs);
+            if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
+        }
+    }
+    std::size_t expanded = 0;
+    const auto top_jump = [&](AreaIndex leaf) {
+        AreaIndex best = none;
+        for (AreaIndex x = graph->area(leaf).parent; x != none; x = graph->area(x).parent) {
+            if (open_stamp[x] == gen || dirty[x] > 0 || !summaries[x].valid) break;
+            best = x;
+        }
+        return best;
+    };
+    while (!queue.empty()) {
+        const Item top = queue.top();
+        queue.pop();
+        const std::uint32_t u = top.node;
+        if (top.g > g[u]) continue;  // stale entry
+        if (u == goal_node) break;
+        ++expanded;
+        const double gu = g[u];
+        if (goal_stamp[u] == gen)
+            relax(goal_node, gu + goal_cost[u], {u, Via::goal, goal_position[u], 0, 0});
+        if (!hierarchical) {
+            for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
+                const auto& edge = edges[e];
+                if (blocked[edge.area] || passage_blocked[edge.to]) continue;
+                relax(edge.to, gu + edge.cost, {u, Via::edge, e, 0, 0});
+            }
+            continue;
+        }
+        const auto& passage = graph->passage(u);
+        for (const AreaIndex side : {passage.from.target, passage.to.target}) {
+            if (side == none || !table[side]) continue;
+            if (side == passage.to.target && passage.to.target == passage.from.target) continue;
+            const AreaIndex jump = top_jump(side);
+            if (jump == none) {
+                for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
+                    const auto& edge = edges[e];
+                    if (edge.area != side || blocked[edge.area] || passage_blocked[edge.to]) continue;
+                    relax(edge.to, gu + edge.cost, {u, Via::edge, e, 0, 0});
+                }
+                continue;
+            }
+            const auto& s = summaries[jump];
+            const std::size_t i = s.position(u);
+            if (i == s.boundary.size()) continue;
+            const std::size_t nb = s.boundary.size();
+            for (std::size_t j = 0; j < nb; ++j) {
+                const double c = s.cost[i * nb + j];
+                if (j == i || !std::isfinite(c) || passage_blocked[s.boundary[j]]) continue;
+                relax(s.boundary[j], gu + c,
+                      {u, Via::summary, jump, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+            }
+        }
+    }
+    result.expanded = expanded;
+    if (stamp[goal_node] != gen || !std::isfinite(g[goal_node])) {
+        result.reason = start_connected ? reason::no_route : reason::start_isolated;
+        std::ostringstream m;
+        if (!start_connected && sa != ga) {
+            m << "the start cannot reach any usable passage of " << describe_area(*graph, sa);
+        } else {
+            const auto component_size = [&](AreaIndex a) {
+                std::size_t count = 0;
+                for (AreaIndex x = 0; x < component.size(); ++x) count += component[x] == component[a];
+                return count;
+            };
+            m << "no route from " << describe_area(*graph, sa) << " to " << describe_area(*graph, ga);
+            if (component[sa] != component[ga]) {
+                m << ": they are in different components of the passage graph (the start's has "
+                  << component_size(sa) << " leaf areas, the goal's " << component_size(ga) << ")";
+            } else {
+                m << ": every route is closed for this robot or blocked";
+            }
+        }
+        result.message = m.str();
+        return result;
+    }
+    result.found = true;
+    result.reason = reason::found;
+    result.cost = g[goal_node];
+
+    // Walk back to the start, then expand summaries into leaf hops.
+    std::vector<Parent> steps;
+    for (std::uint32_t x = goal_node;;) {
+        const Parent& p = parent[x];
+        steps.push_back(p);
+        if (p.via == Via::start || p.via == Via::direct) break;
+        x = p.node;
+    }
+    std::reverse(steps.begin(), steps.end());
+    // steps: start (or direct), then edges/summaries, then goal.
+    std::vector<Leg> legs;
+    if (steps.front().via == Via::direct) {
+        Leg leg;
+        leg.area = sa;
+        leg.points = direct->points;
+        leg.z_enter = zs;
+        leg.z_exit = zg;
+        legs.push_back(std::move(leg));
+    } else {
+        std::vector<Hop> hops;
+        for (std::size_t k = 1; k + 1 < steps.size(); ++k) {
+            const auto& s = steps[k];
+            if (s.via == Via::edge) {
+                const auto& e = edges[s.a];
+                hops.push_back({e.area, e.i, e.j});
+            } else if (s.via == Via::summary) {
+                expand_summary(s.a, s.b, s.c, hops);
+            }
+        }
+        const std::size_t first = steps.front().a;
+        Leg start_leg;
+        start_leg.area = sa;
+        start_leg.exit = st->passages[first];
+        start_leg.points = start_paths[first]->points;
+        start_leg.z_enter = zs;
+        start_leg.z_exit = z[start_leg.exit];
+        legs.push_back(std::move(start_leg));
+        for (const auto& hop : hops) {
+            const auto* t = table[hop.area];
+            Leg leg;
+            leg.area = hop.area;
+            leg.enter = t->passages[hop.i];
+            leg.exit = t->passages[hop.j];
+            leg.points = t->path(hop.i, hop.j);
+            leg.z_enter = z[leg.enter];
+            leg.z_exit = z[leg.exit];
+            legs.push_back(std::move(leg));
+        }
+        const std::size_t last = steps.back().a;
+        Leg goal_leg;
+        goal_leg.area = ga;
+        goal_leg.enter = gt->passages[last];
+        goal_leg.points = goal_paths[last]->points;
+        std::reverse(goal_leg.points.begin(), goal_leg.points.end());
+        goal_leg.z_enter = z[goal_leg.enter];
+        goal_leg.z_exit = zg;
+        legs.push_back(std::move(goal_leg));
+    }
+    // Time and unrefined length from the legs.
+    double time = 0.0, climbed = 0.0, length = 0.0;
+    for (const auto& leg : legs) {
+        const double h = length_2d(leg.points), rise = leg.z_exit - leg.z_enter;
+        time += model->segment_time(*graph, leg.area, {h, rise});
+        if (leg.exit != none) time += model->passage_time(*graph, leg.exit);
+        climbed += std::abs(rise);
+        length += graph->area(leg.area).type == model::AreaType::stairs ? std::hypot(h, rise) : h + std::abs(rise);
+    }
+    result.time_s = time;
+    result.climbed_m = climbed;
+    result.unrefined_length_m = length;
+    if (options.refine && legs.size() > 1) refine_corridor(*graph, legs);
+    for (const auto& leg : legs) {
+        if (result.areas.empty() || result.areas.back() != leg.area) result.areas.push_back(leg.area);
+        if (leg.exit != none) result.passages.push_back(leg.exit);
+        const double level_enter = leg.enter != none ? level[leg.enter] : start.level;
+        const double level_exit = leg.exit != none ? level[leg.exit] : goal.level;
+        append_leg_points(leg, level_enter, level_exit, graph->area(leg.area).type == model::AreaType::stairs,
+                          result.path);
+    }
+    double path_length = 0.0;
+    for (std::size_t k = 1; k < result.path.size(); ++k) {
+        const auto& a = result.path[k - 1];
+        const auto& b = result.path[k];
+        path_length += std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+    }
+    result.length_m = path_length;
+    result.legs = std::move(legs);
+    return result;
+}
+
+// --- Public API ------------------------------------------------------------------------------
+
+Planner::Planner(const model::AreaGraph& graph, std::shared_ptr<const CostModel> cost_model,
+                 PlannerOptions options)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->graph = &graph;
+    impl_->model = std::move(cost_model);
+    impl_->options = options;
+    impl_->build(true);
+}
+
+Planner::Planner(const model::AreaGraph& graph, costs::TraversalCosts costs,
+                 std::shared_ptr<const CostModel> cost_model, PlannerOptions options)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->graph = &graph;
+    impl_->costs = std::move(costs);
+    impl_->model = std::move(cost_model);
+    impl_->options = options;
+    impl_->build(false);
+}
+
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+const model::AreaGraph& Planner::graph() const noexcept { return *impl_->graph; }
+const costs::TraversalCosts& Planner::costs() const noexcept { return impl_->costs; }
+const CostModel& Planner::cost_model() const noexcept { return *impl_->model; }
+const PlannerStats& Planner::stats() const noexcept { return impl_->stats; }
+const Diagnostics& Planner::diagnostics() const noexcept { return impl_->diagnostics; }
+
+Location Planner::locate(const PlacePoint& point) const { return impl_->locate(point); }
+
+PlanResult Planner::plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->plan(start, goal, mode);
+}
+
+void Planner::block_passage(PassageIndex passage) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->passage_blocked.at(passage)) return;
+    impl_->passage_blocked[passage] = 1;
+    const auto& p = impl_->graph->passage(passage);
+    for (AreaIndex side : {p.from.target, p.to.target})
+        if (side != none) impl_->mark_dirty(side, 1);
+}
+
+void Planner::unblock_passage(PassageIndex passage) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (!impl_->passage_blocked.at(passage)) return;
+    impl_->passage_blocked[passage] = 0;
+    const auto& p = impl_->graph->passage(passage);
+    for (AreaIndex side : {p.from.target, p.to.target})
+        if (side != none) impl_->mark_dirty(side, -1);
+}
+
+void Planner::block_area(AreaIndex area) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->blocked.at(area)) return;
+    impl_->blocked[area] = 1;
+    impl_->mark_dirty(area, 1);
+}
+
+void Planner::unblock_area(AreaIndex area) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (!impl_->blocked.at(area)) return;
+    impl_->blocked[area] = 0;
+    impl_->mark_dirty(area, -1);
+}
+
+namespace {
+
+struct Targets {
+    std::vector<AreaIndex> areas;
+    std::vector<PassageIndex> passages;
+};
+
+Targets resolve_reference(const model::AreaGraph& graph, const std::string& reference) {
+    Targets t;
+    std::string text = reference;
+    if (text.rfind("way/", 0) == 0) text = text.substr(4);
+    if (!text.empty()) {
+        std::size_t used = 0;
+        long long id = 0;
+        try {
+            id = std::stoll(text, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == text.size()) {
+            if (auto a = graph.find_area_by_way(id)) t.areas.push_back(*a);
+            if (auto p = graph.find_passage_by_way(id)) t.passages.push_back(*p);
+            if (!t.areas.empty() || !t.passages.empty()) return t;
+        }
+    }
+    t.areas = graph.find_areas_by_osmag_id(reference);
+    if (t.areas.empty()) t.areas = graph.find_areas_by_name(reference);
+    for (const auto& p : graph.passages())
+        if (p.osmag_id == reference || (!p.name.empty() && p.name == reference)) t.passages.push_back(p.index);
+    return t;
+}
+
+}  // namespace
+
+bool Planner::block(const std::string& reference) {
+    const auto t = resolve_reference(*impl_->graph, reference);
+    for (AreaIndex a : t.areas) block_area(a);
+    for (PassageIndex p : t.passages) block_passage(p);
+    return !t.areas.empty() || !t.passages.empty();
+}
+
+bool Planner::unblock(const std::string& reference) {
+    const auto t = resolve_reference(*impl_->graph, reference);
+    for (AreaIndex a : t.areas) unblock_area(a);
+    for (PassageIndex p : t.passages) unblock_passage(p);
+    return !t.areas.empty() || !t.passages.empty();
+}
+
+void Planner::unblock_all() {
+    for (AreaIndex a = 0; a < impl_->blocked.size(); ++a) unblock_area(a);
+    for (PassageIndex p = 0; p < impl_->passage_blocked.size(); ++p) unblock_passage(p);
+}
+
+void Planner::refresh_costs() {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->evaluate_model();
+    impl_->build_graph();
+    impl_->build_components();
+    if (impl_->options.hierarchy) impl_->build_hierarchy();
+}
+
+std::string area_ref(const model::AreaGraph& graph, AreaIndex area) { return graph.area(area).ref().str(); }
+std::string passage_ref(const model::AreaGraph& graph, PassageIndex passage) {
+    return graph.passage(passage).ref().str();
+}
+
+}  // namespace osmag::planning

@@ -1,0 +1,493 @@
+// Geometric checks: area shape, hierarchy containment, overlaps, passages on boundaries.
+// Decisions by exact predicates (geometry/polygon.hpp); numbers only for the report.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "checks.hpp"
+#include "osmag/geometry/boolean.hpp"
+#include "osmag/geometry/box_pairs.hpp"
+#include "osmag/geometry/shared_boundary.hpp"
+
+namespace osmag::validation::detail {
+
+using geometry::LocalPoint;
+using geometry::Ring;
+using model::AreaIndex;
+using model::no_index;
+
+namespace {
+
+// Node id of polygon vertex `point` (the polygon leaves out nodes without coordinates, so
+// indices may not line up with node_ids).
+io::ElementId node_at(const model::AreaGraph& graph, const model::Area& area, LocalPoint point) {
+    for (const auto id : area.node_ids) {
+        if (const auto p = graph.node_point(id); p && *p == point) return id;
+    }
+    return 0;
+}
+
+std::string shared_level_text(const model::Area& a, const model::Area& b) {
+    std::vector<double> common;
+    for (const double level : a.levels.values())
+        if (b.levels.contains(level)) common.push_back(level);
+    return model::LevelSet(common).str();
+}
+
+bool is_leaf_type(model::AreaType type) {
+    using model::AreaType;
+    return type == AreaType::room || type == AreaType::corridor || type == AreaType::stairs ||
+           type == AreaType::elevator;
+}
+
+}  // namespace
+
+void check_areas(Context& c) {
+    const auto& graph = c.graph;
+    for (const auto& area : graph.areas()) {
+        const AreaShape& shape = c.shapes[area.index];
+        const std::string self = c.area_ref(area.index);
+        const Location where = c.location_of_area(area.index);
+        if (!area.closed && c.on("area.not_closed")) {
+            auto d = c.make("area.not_closed", Severity::error,
+                            c.describe_area(area.index) + " is not closed: its way ends at " +
+                                (area.node_ids.empty() ? std::string("no node") : node_ref(area.node_ids.back())) +
+                                ", not at its first node " +
+                                (area.node_ids.empty() ? std::string("-") : node_ref(area.node_ids.front())),
+                            {self}, area.line);
+            d.location = where;
+            c.add(std::move(d));
+        }
+        if (c.on("area.repeated_vertex")) {
+            for (const std::size_t i : geometry::repeated_consecutive_vertices(area.polygon)) {
+                const LocalPoint p = area.polygon[i];
+                const io::ElementId node = node_at(graph, area, p);
+                std::vector<std::string> elements{self};
+                if (node) elements.push_back(node_ref(node));
+                auto d = c.make("area.repeated_vertex", Severity::warning,
+                                c.describe_area(area.index) + " repeats vertex " + (node ? node_ref(node) : "") +
+                                    " twice in a row; the repeat is ignored",
+                                std::move(elements), area.line);
+                d.location = Location{p.x, p.y, area.level_text};
+                d.shapes.push_back(point_shape(p));
+                c.add(std::move(d));
+            }
+        }
+        if (shape.ring.size() < 3) {
+            if (c.on("area.too_few_vertices")) {
+                auto d = c.make("area.too_few_vertices", Severity::error,
+                                c.describe_area(area.index) + " has " + std::to_string(shape.ring.size()) +
+                                    " distinct vertices with coordinates; a polygon needs at least 3",
+                                {self}, area.line);
+                if (!area.polygon.empty()) d.location = where;
+                d.values.emplace_back("vertices", static_cast<double>(shape.ring.size()));
+                c.add(std::move(d));
+            }
+        } else if (!shape.usable) {
+            if (c.on("area.zero_area")) {
+                auto d = c.make("area.zero_area", Severity::error,
+                                c.describe_area(area.index) + " has zero area: all its vertices lie on one line",
+                                {self}, area.line);
+                d.location = where;
+                d.shapes.push_back(line_shape(shape.ring));
+                c.add(std::move(d));
+            }
+        } else {
+            if (c.on("area.spike")) {
+                for (const std::size_t i : shape.spikes) {
+                    const LocalPoint p = shape.ring[i];
+                    const io::ElementId node = node_at(graph, area, p);
+                    std::vector<std::string> elements{self};
+                    if (node) elements.push_back(node_ref(node));
+                    auto d = c.make("area.spike", Severity::error,
+                                    c.describe_area(area.index) + " turns back on itself at " +
+                                        (node ? node_ref(node) : std::string("a vertex")) +
+                                        " (a zero-width spike)",
+                                    std::move(elements), area.line);
+                    d.location = Location{p.x, p.y, area.level_text};
+                    d.shapes.push_back(point_shape(p));
+                    c.add(std::move(d));
+                }
+            }
+            if (c.on("area.self_intersection")) {
+                const std::size_t n = shape.ring.size();
+                std::size_t listed = 0;
+                for (const auto& hit : shape.crossings) {
+                    if (listed == c.options.max_crossings_per_area) break;
+                    ++listed;
+                    std::vector<std::string> elements{self};
+                    for (const std::size_t v : {hit.edge_a, (hit.edge_a + 1) % n, hit.edge_b, (hit.edge_b + 1) % n}) {
+                        const io::ElementId node = node_at(graph, area, shape.ring[v]);
+                        if (node && std::find(elements.begin(), elements.end(), node_ref(node)) == elements.end())
+                            elements.push_back(node_ref(node));
+                    }
+                    const std::string kind = hit.proper ? "crosses itself"
+                                             : hit.overlapping ? "runs along itself"
+                                                               : "touches itself";
+                    std::string message = c.describe_area(area.index) + "'s boundary " + kind + " (edges " +
+                                          std::to_string(hit.edge_a) + " and " + std::to_string(hit.edge_b) + ")";
+                    if (listed == c.options.max_crossings_per_area && shape.crossings.size() > listed)
+                        message += "; " + std::to_string(shape.crossings.size() - listed) + " more not listed";
+                    auto d = c.make("area.self_intersection", Severity::error, std::move(message), std::move(elements),
+                                    area.line);
+                    d.location = Location{hit.point.x, hit.point.y, area.level_text};
+                    d.values.emplace_back("crossings", static_cast<double>(shape.crossings.size()));
+                    d.shapes.push_back(point_shape(hit.point));
+                    c.add(std::move(d));
+                }
+            }
+        }
+        if (area.type_text.empty()) {
+            if (c.on("area.missing_type")) {
+                auto d = c.make("area.missing_type", Severity::warning,
+                                c.describe_area(area.index) + " has no osmAG:areaType; it is treated as free space",
+                                {self}, area.line);
+                if (!area.polygon.empty()) d.location = where;
+                c.add(std::move(d));
+            }
+        } else if (area.type == model::AreaType::unknown && c.on("area.unknown_type")) {
+            auto d = c.make("area.unknown_type", Severity::warning,
+                            c.describe_area(area.index) + " has osmAG:areaType '" + area.type_text +
+                                "', not one of room, corridor, stairs, elevator, structure, inner",
+                            {self}, area.line);
+            if (!area.polygon.empty()) d.location = where;
+            c.add(std::move(d));
+        }
+        if (area.level_text.empty() && !area.parent_ref.text.empty() && c.on("area.missing_level")) {
+            auto d = c.make("area.missing_level", Severity::error,
+                            c.describe_area(area.index) + " has a parent but no level tag", {self}, area.line);
+            if (!area.polygon.empty()) d.location = where;
+            c.add(std::move(d));
+        }
+    }
+}
+
+void check_hierarchy(Context& c) {
+    const auto& graph = c.graph;
+    const bool outside_on = c.on("hierarchy.child_outside_parent");
+    for (const auto& area : graph.areas()) {
+        if (area.parent == no_index) continue;
+        const auto& parent = graph.area(area.parent);
+        const std::string self = c.area_ref(area.index), parent_ref = c.area_ref(parent.index);
+        if (c.on("hierarchy.level_mismatch") && !area.levels.empty() && !parent.levels.empty()) {
+            const auto& levels = area.levels.values();
+            const bool all_in = std::all_of(levels.begin(), levels.end(),
+                                            [&](double level) { return parent.levels.contains(level); });
+            if (!all_in) {
+                auto d = c.make("hierarchy.level_mismatch", Severity::error,
+                                c.describe_area(area.index) + " is on level " + area.levels.str() +
+                                    " but its parent " + c.describe_area(parent.index) + " is on level " +
+                                    parent.levels.str(),
+                                {self, parent_ref}, area.line);
+                d.location = c.location_of_area(area.index);
+                c.add(std::move(d));
+            }
+        }
+        if (!outside_on) continue;
+        const AreaShape& child_shape = c.shapes[area.index];
+        const AreaShape& parent_shape = c.shapes[parent.index];
+        if (!child_shape.usable || !parent_shape.usable) continue;
+        // Which child vertices are outside: exact, and defined for non-simple rings too.
+        std::vector<std::size_t> outside;
+        bool within = true, overlapping = true;
+        const bool simple = child_shape.simple && parent_shape.simple;
+        if (simple) {
+            const auto relation = geometry::relate(child_shape.ring, parent_shape.ring);
+            outside = relation.a_vertices_outside_b;
+            within = relation.a_within_b;
+            overlapping = relation.interiors_overlap;
+        } else {
+            for (std::size_t i = 0; i < child_shape.ring.size(); ++i)
+                if (geometry::locate(parent_shape.ring, child_shape.ring[i]) == geometry::Side::outside)
+                    outside.push_back(i);
+            within = outside.empty();
+        }
+        if (within) continue;
+        double distance = 0.0;
+        LocalPoint farthest = child_shape.ring.front();
+        for (const std::size_t i : outside) {
+            const double dist = geometry::distance_to_boundary(parent_shape.ring, child_shape.ring[i]);
+            if (dist > distance) distance = dist, farthest = child_shape.ring[i];
+        }
+        geometry::BooleanResult part;
+        if (simple && c.options.measure_areas && !overlapping) {
+            // Wholly outside: the outside part is the child itself.
+            part.computed = true;
+            part.area = geometry::exact_area(child_shape.ring);
+            part.pieces.push_back({{child_shape.ring}});
+        } else if (simple && c.options.measure_areas) {
+            part = geometry::difference(child_shape.ring, parent_shape.ring);
+            // Edges may leave the parent between vertices that are inside it (a concave
+            // parent): the farthest point of the outside part is then one of its vertices.
+            for (const auto& piece : part.pieces)
+                for (const auto& ring : piece.rings)
+                    for (const auto& p : ring) {
+                        const double dist = geometry::distance_to_boundary(parent_shape.ring, p);
+                        if (dist > distance) distance = dist, farthest = p;
+                    }
+        }
+        const bool beyond = distance > c.options.outside_tolerance_m;
+        std::string message = c.describe_area(area.index) + " is not inside its parent " +
+                              c.describe_area(parent.index) + ": " + std::to_string(outside.size()) + " of " +
+                              std::to_string(child_shape.ring.size()) + " vertices outside, up to " +
+                              metres(distance) + " away";
+        if (part.computed) {
+            message += ", " + square_metres(part.area) + " outside";
+        } else if (c.options.measure_areas) {
+            message += " (area outside not measured: a polygon is not simple)";
+        }
+        if (!beyond) message += " (within the " + metres(c.options.outside_tolerance_m) + " tolerance)";
+        auto d = c.make("hierarchy.child_outside_parent", beyond ? Severity::error : Severity::warning,
+                        std::move(message), {self, parent_ref}, area.line);
+        d.location = Location{farthest.x, farthest.y, area.level_text};
+        d.values.emplace_back("distance_m", distance);
+        d.values.emplace_back("vertices_outside", static_cast<double>(outside.size()));
+        if (part.computed) {
+            d.values.emplace_back("area_m2", part.area);
+            for (const auto& piece : part.pieces) d.shapes.push_back(polygon_shape(piece.rings));
+        } else {
+            d.shapes.push_back(point_shape(farthest));
+        }
+        c.add(std::move(d));
+    }
+    if (c.on("hierarchy.leaf_type_parent")) {
+        for (const auto& area : graph.areas()) {
+            if (area.children.empty() || !is_leaf_type(area.type)) continue;
+            std::vector<std::string> elements{c.area_ref(area.index)};
+            for (const AreaIndex child : area.children) elements.push_back(c.area_ref(child));
+            auto d = c.make("hierarchy.leaf_type_parent", Severity::warning,
+                            c.describe_area(area.index) + " has osmAG:areaType '" + area.type_text + "' but " +
+                                std::to_string(area.children.size()) +
+                                " children; a parent is usually a structure area",
+                            std::move(elements), area.line);
+            d.location = c.location_of_area(area.index);
+            d.values.emplace_back("children", static_cast<double>(area.children.size()));
+            c.add(std::move(d));
+        }
+    }
+}
+
+void check_overlaps(Context& c) {
+    const bool siblings_on = c.on("overlap.siblings"), unrelated_on = c.on("overlap.unrelated"),
+               contained_on = c.on("overlap.contained");
+    if (!siblings_on && !unrelated_on && !contained_on) return;
+    const auto& graph = c.graph;
+    std::vector<geometry::Box> boxes(graph.areas().size());
+    for (const auto& area : graph.areas()) {
+        const AreaShape& shape = c.shapes[area.index];
+        if (shape.simple && !area.levels.empty()) boxes[area.index] = shape.box;  // others stay empty
+    }
+    for (const auto& [i, j] : geometry::intersecting_pairs(boxes)) {
+        const auto& a = graph.area(static_cast<AreaIndex>(i));
+        const auto& b = graph.area(static_cast<AreaIndex>(j));
+        if (!a.levels.intersects(b.levels)) continue;
+        if (c.is_ancestor(a.index, b.index) || c.is_ancestor(b.index, a.index)) continue;
+        const bool siblings = a.parent != no_index && a.parent == b.parent;
+        if (siblings ? !siblings_on : !unrelated_on && !contained_on) continue;
+        const auto relation = geometry::relate(c.shapes[i].ring, c.shapes[j].ring);
+        if (!relation.interiors_overlap) continue;
+        const bool contained = relation.a_within_b || relation.b_within_a;
+        // An unrelated area inside another is most likely a missing osmAG:parent: info.
+        const char* code = siblings ? "overlap.siblings" : contained ? "overlap.contained" : "overlap.unrelated";
+        if (!c.on(code)) continue;
+        const Severity severity = siblings ? Severity::error : contained ? Severity::info : Severity::warning;
+        const std::string level = shared_level_text(a, b);
+        std::string message = c.describe_area(a.index) + " and " + c.describe_area(b.index) + " overlap on level " + level;
+        if (relation.a_within_b || relation.b_within_a) {
+            const auto& inner = relation.a_within_b ? a : b;
+            const auto& outer = relation.a_within_b ? b : a;
+            message += " (" + c.describe_area(inner.index) + " lies inside " + c.describe_area(outer.index) +
+                       (siblings ? ")" : "; is osmAG:parent missing?)");
+        }
+        geometry::BooleanResult common;
+        if (c.options.measure_areas && contained) {
+            // The overlap is the inner polygon itself: no Boolean operation needed.
+            const Ring& inner = c.shapes[relation.a_within_b ? i : j].ring;
+            common.computed = true;
+            common.area = geometry::exact_area(inner);
+            common.pieces.push_back({{inner}});
+            common.representative_point = geometry::interior_point({inner});
+            message += ": " + square_metres(common.area) + " in common";
+        } else if (c.options.measure_areas) {
+            common = geometry::intersection(c.shapes[i].ring, c.shapes[j].ring);
+            if (common.computed) message += ": " + square_metres(common.area) + " in common";
+        }
+        if (siblings) message += "; children of one parent must not overlap";
+        Severity final_severity = severity;
+        if (common.computed && common.area <= c.options.overlap_tolerance_m2 && !contained) {
+            final_severity = siblings ? Severity::warning : Severity::info;
+            message += " (within the " + square_metres(c.options.overlap_tolerance_m2) + " tolerance)";
+        }
+        auto d = c.make(code, final_severity, std::move(message),
+                        {c.area_ref(a.index), c.area_ref(b.index)}, std::max(a.line, b.line));
+        LocalPoint where = c.shapes[i].ring.front();
+        if (common.computed && common.representative_point) where = *common.representative_point;
+        d.location = Location{where.x, where.y, level};
+        if (common.computed) {
+            d.values.emplace_back("area_m2", common.area);
+            for (const auto& piece : common.pieces) d.shapes.push_back(polygon_shape(piece.rings));
+        } else {
+            d.shapes.push_back(point_shape(where));
+        }
+        c.add(std::move(d));
+    }
+}
+
+void check_passages(Context& c) {
+    const auto& graph = c.graph;
+    // Duplicates: the same nodes joining the same two areas (floors drawn on shared nodes
+    // legitimately reuse a door's nodes for the passage of another level).
+    std::map<std::pair<std::vector<io::ElementId>, std::pair<std::string, std::string>>,
+             std::vector<model::PassageIndex>>
+        by_nodes;
+    for (const auto& passage : graph.passages()) {
+        const std::string self = c.passage_ref(passage.index);
+        Location where;
+        where.level = passage.level_text;
+        if (!passage.points.empty()) where.x = passage.points.front().x, where.y = passage.points.front().y;
+
+        std::vector<LocalPoint> distinct;
+        for (const auto& p : passage.points)
+            if (std::find(distinct.begin(), distinct.end(), p) == distinct.end()) distinct.push_back(p);
+        if (distinct.size() < 2) {
+            if (c.on("passage.too_few_nodes")) {
+                auto d = c.make("passage.too_few_nodes", Severity::error,
+                                c.describe_passage(passage.index) + " has " + std::to_string(distinct.size()) +
+                                    " distinct nodes with coordinates; a passage needs 2",
+                                {self}, passage.line);
+                if (!passage.points.empty()) d.location = where;
+                c.add(std::move(d));
+            }
+        } else if (passage.node_ids.size() > 2 && c.on("passage.many_nodes")) {
+            auto d = c.make("passage.many_nodes", Severity::warning,
+                            c.describe_passage(passage.index) + " has " + std::to_string(passage.node_ids.size()) +
+                                " nodes; the osmAG standard asks for exactly 2",
+                            {self}, passage.line);
+            d.location = where;
+            d.values.emplace_back("nodes", static_cast<double>(passage.node_ids.size()));
+            d.shapes.push_back(line_shape(passage.points));
+            c.add(std::move(d));
+        }
+        {
+            std::vector<io::ElementId> key = passage.node_ids;
+            std::sort(key.begin(), key.end());
+            key.erase(std::unique(key.begin(), key.end()), key.end());
+            const auto end_key = [&](const model::Reference& r) {
+                return r.resolved() ? "#" + std::to_string(r.target) : r.text;
+            };
+            std::pair<std::string, std::string> ends{end_key(passage.from), end_key(passage.to)};
+            if (ends.second < ends.first) std::swap(ends.first, ends.second);
+            if (!key.empty()) by_nodes[{key, ends}].push_back(passage.index);
+        }
+        if ((passage.from.text.empty() || passage.to.text.empty()) && c.on("passage.missing_end")) {
+            auto d = c.make("passage.missing_end", Severity::error,
+                            c.describe_passage(passage.index) + " has no " +
+                                (passage.from.text.empty() && passage.to.text.empty() ? "osmAG:from and no osmAG:to"
+                                 : passage.from.text.empty()                         ? "osmAG:from"
+                                                                                      : "osmAG:to"),
+                            {self}, passage.line);
+            if (!passage.points.empty()) d.location = where;
+            c.add(std::move(d));
+        }
+        const AreaIndex from = passage.from.target, to = passage.to.target;
+        if (from == no_index || to == no_index) {
+            // Nodes must still lie on the boundary of the end that did resolve.
+        } else if (from == to) {
+            if (c.on("passage.same_area")) {
+                auto d = c.make("passage.same_area", Severity::error,
+                                c.describe_passage(passage.index) + " joins " + c.describe_area(from) + " to itself",
+                                {self, c.area_ref(from)}, passage.line);
+                if (!passage.points.empty()) d.location = where;
+                c.add(std::move(d));
+            }
+            continue;
+        } else if ((c.is_ancestor(from, to) || c.is_ancestor(to, from)) && c.on("passage.child_parent")) {
+            const AreaIndex ancestor = c.is_ancestor(from, to) ? from : to, descendant = ancestor == from ? to : from;
+            auto d = c.make("passage.child_parent", Severity::error,
+                            c.describe_passage(passage.index) + " joins " + c.describe_area(descendant) +
+                                " to its own ancestor " + c.describe_area(ancestor) +
+                                "; passages join areas side by side",
+                            {self, c.area_ref(from), c.area_ref(to)}, passage.line);
+            if (!passage.points.empty()) d.location = where;
+            c.add(std::move(d));
+        }
+        if (distinct.size() < 2) continue;
+        bool all_on_both = from != no_index && to != no_index;
+        for (const AreaIndex end : {from, to}) {
+            if (end == no_index) continue;
+            const AreaShape& shape = c.shapes[end];
+            if (!shape.usable) {
+                all_on_both = false;
+                continue;
+            }
+            double worst = 0.0;
+            LocalPoint worst_point{};
+            io::ElementId worst_node = 0;
+            std::size_t off = 0;
+            for (const auto id : passage.node_ids) {
+                const auto p = graph.node_point(id);
+                if (!p) continue;
+                if (geometry::locate(shape.ring, *p) == geometry::Side::on_boundary) continue;
+                ++off;
+                const double dist = geometry::distance_to_boundary(shape.ring, *p);
+                if (worst_node == 0 || dist > worst) worst = dist, worst_point = *p, worst_node = id;
+            }
+            if (off == 0) continue;
+            all_on_both = false;
+            if (!c.on("passage.node_off_boundary")) continue;
+            const bool beyond = worst > c.options.boundary_tolerance_m;
+            std::string message = c.describe_passage(passage.index) + ": " + std::to_string(off) + " of its " +
+                                  std::to_string(passage.node_ids.size()) + " nodes are not on the boundary of " +
+                                  c.describe_area(end) + "; " + node_ref(worst_node) + " is " + metres(worst) +
+                                  " away";
+            if (!beyond) message += " (within the " + metres(c.options.boundary_tolerance_m) + " tolerance)";
+            auto d = c.make("passage.node_off_boundary", beyond ? Severity::error : Severity::warning,
+                            std::move(message), {self, c.area_ref(end), node_ref(worst_node)}, passage.line);
+            d.location = Location{worst_point.x, worst_point.y, passage.level_text};
+            d.values.emplace_back("distance_m", worst);
+            d.values.emplace_back("nodes_off", static_cast<double>(off));
+            d.shapes.push_back(line_shape(passage.points));
+            d.shapes.push_back(point_shape(worst_point));
+            c.add(std::move(d));
+        }
+        if (all_on_both && c.on("passage.not_on_shared_boundary")) {
+            const auto shared = geometry::shared_boundary(c.shapes[from].ring, c.shapes[to].ring);
+            if (!geometry::runs_along(shared, passage.points)) {
+                const double length = geometry::shared_length(shared);
+                auto d = c.make("passage.not_on_shared_boundary", Severity::error,
+                                c.describe_passage(passage.index) + " has its nodes on the boundaries of " +
+                                    c.describe_area(from) + " and " + c.describe_area(to) +
+                                    " but does not run along a boundary they share (shared length " +
+                                    metres(length) + ")",
+                                {self, c.area_ref(from), c.area_ref(to)}, passage.line);
+                d.location = where;
+                d.values.emplace_back("shared_length_m", length);
+                d.shapes.push_back(line_shape(passage.points));
+                c.add(std::move(d));
+            }
+        }
+    }
+    if (c.on("passage.duplicate")) {
+        for (const auto& [nodes, passages] : by_nodes) {
+            if (passages.size() < 2) continue;
+            std::vector<std::string> elements;
+            for (const auto index : passages) elements.push_back(c.passage_ref(index));
+            const auto& first = graph.passage(passages.front());
+            std::string list;
+            for (std::size_t k = 1; k < passages.size(); ++k)
+                list += (k > 1 ? ", " : "") + c.describe_passage(passages[k]);
+            auto d = c.make("passage.duplicate", Severity::warning,
+                            c.describe_passage(first.index) + " joins the same areas with the same nodes as " + list,
+                            std::move(elements),
+                            graph.passage(passages.back()).line);
+            if (!first.points.empty()) {
+                d.location = Location{first.points.front().x, first.points.front().y, first.level_text};
+                d.shapes.push_back(line_shape(first.points));
+            }
+            d.values.emplace_back("passages", static_cast<double>(passages.size()));
+            c.add(std::move(d));
+        }
+    }
+}
+
+}  // namespace osmag::validation::detail

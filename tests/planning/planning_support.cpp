@@ -1,0 +1,173 @@
+#include "planning_support.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <tuple>
+
+#include "osmag/geometry/polygon.hpp"
+#include "osmag/geometry/shortest_path.hpp"
+#include "osmag/io/reader.hpp"
+
+namespace osmag::test {
+
+namespace {
+std::unique_ptr<Map> build(io::ReadResult read) {
+    auto map = std::unique_ptr<Map>(new Map{std::move(read.document), std::move(read.diagnostics), {}});
+    map->graph = model::AreaGraph::build(map->document, map->diagnostics);
+    return map;
+}
+
+const model::LocalFrame& builder_frame() {
+    static const model::LocalFrame frame(31.0, 121.0);
+    return frame;
+}
+
+std::string number(double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+}
+
+geometry::Site crossing_site(const std::vector<model::LocalPoint>& points) {
+    const std::size_t n = points.size();
+    if (n % 2 == 1) return geometry::Site::point(points[n / 2]);
+    return geometry::Site::midpoint(points[n / 2 - 1], points[n / 2]);
+}
+}  // namespace
+
+std::unique_ptr<Map> load_map_file(const std::string& path) { return build(io::read_file(path)); }
+std::unique_ptr<Map> load_map_string(const std::string& xml) { return build(io::read_string(xml, "<test>")); }
+
+void MapBuilder::share(double x, double y) { shared_[{std::llround(x * 1000), std::llround(y * 1000)}] = true; }
+
+long long MapBuilder::node(double x, double y, int layer) {
+    if (shared_.count({std::llround(x * 1000), std::llround(y * 1000)})) layer = -1000;
+    const auto key = std::make_tuple(layer, std::llround(x * 1000), std::llround(y * 1000));
+    const auto found = nodes_.find(key);
+    if (found != nodes_.end()) return found->second;
+    const long long id = next_node_--;
+    nodes_.emplace(key, id);
+    node_list_.push_back({id, {x, y}});
+    return id;
+}
+
+long long MapBuilder::area(const std::vector<std::pair<double, double>>& ring, int layer, const Tags& tags) {
+    std::ostringstream w;
+    const long long id = next_way_--;
+    w << "  <way id='" << id << "'>\n";
+    std::vector<long long> ids;
+    for (const auto& [x, y] : ring) ids.push_back(node(x, y, layer));
+    ids.push_back(ids.front());
+    for (long long n : ids) w << "    <nd ref='" << n << "'/>\n";
+    w << "    <tag k='osmAG:type' v='area'/>\n";
+    for (const auto& [k, v] : tags) w << "    <tag k='" << k << "' v='" << v << "'/>\n";
+    w << "  </way>\n";
+    ways_.push_back(w.str());
+    return id;
+}
+
+long long MapBuilder::passage(std::pair<double, double> a, std::pair<double, double> b, int layer_a, int layer_b,
+                              const Tags& tags) {
+    std::ostringstream w;
+    const long long id = next_way_--;
+    w << "  <way id='" << id << "'>\n";
+    w << "    <nd ref='" << node(a.first, a.second, layer_a) << "'/>\n";
+    w << "    <nd ref='" << node(b.first, b.second, layer_b) << "'/>\n";
+    w << "    <tag k='osmAG:type' v='passage'/>\n";
+    for (const auto& [k, v] : tags) w << "    <tag k='" << k << "' v='" << v << "'/>\n";
+    w << "  </way>\n";
+    ways_.push_back(w.str());
+    return id;
+}
+
+std::string MapBuilder::xml(bool reverse_ways) const {
+    std::ostringstream o;
+    o << "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6' generator='test'>\n";
+    o << "  <node id='-1' lat='31' lon='121' root='true'><tag k='name' v='root'/></node>\n";
+    for (const auto& [id, p] : node_list_) {
+        const auto geo = builder_frame().to_geo({p.first, p.second});
+        o << "  <node id='" << id << "' lat='" << number(geo.lat) << "' lon='" << number(geo.lon) << "'/>\n";
+    }
+    if (reverse_ways)
+        for (auto w = ways_.rbegin(); w != ways_.rend(); ++w) o << *w;
+    else
+        for (const auto& w : ways_) o << w;
+    o << "</osm>\n";
+    return o.str();
+}
+
+model::LocalPoint crossing_point(const model::Passage& passage) { return crossing_site(passage.points).approximate(); }
+
+std::vector<std::string> path_problems(const model::AreaGraph& graph, const planning::PlanResult& result,
+                                       const planning::PlacePoint& start, const planning::PlacePoint& goal) {
+    std::vector<std::string> problems;
+    if (!result.found) return problems;
+    const auto near = [](model::LocalPoint p, const planning::PlacePoint& q) {
+        return std::hypot(p.x - q.x, p.y - q.y) <= 1e-4;
+    };
+    if (!near(result.start.point, start)) problems.push_back("the route starts far from the start");
+    if (!near(result.goal.point, goal)) problems.push_back("the route ends far from the goal");
+    if (result.legs.empty()) return {"a found route without legs"};
+    std::map<model::AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons;
+    const auto site_on_passage = [&](model::PassageIndex p, model::LocalPoint point, std::size_t leg) {
+        const auto& passage = graph.passage(p);
+        if (point == crossing_point(passage)) return crossing_site(passage.points);
+        bool on = false;
+        for (std::size_t k = 1; k < passage.points.size(); ++k)
+            on = on || geometry::on_segment(passage.points[k - 1], passage.points[k], point);
+        if (!on) problems.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
+                                    " off the passage line");
+        return geometry::Site::point(point);
+    };
+    for (std::size_t k = 0; k < result.legs.size(); ++k) {
+        const auto& leg = result.legs[k];
+        const auto& area = graph.area(leg.area);
+        const std::string name = "leg " + std::to_string(k) + " in " + area.ref().str();
+        if (!area.is_leaf() || !model::is_free_space(area.type)) problems.push_back(name + ": not a free-space leaf");
+        if (leg.points.empty()) {
+            problems.push_back(name + ": no points");
+            continue;
+        }
+        auto& polygon = polygons[leg.area];
+        if (!polygon) polygon = std::make_unique<geometry::PolygonShortestPaths>(area.polygon);
+        std::vector<geometry::Site> sites;
+        for (std::size_t i = 0; i < leg.points.size(); ++i) {
+            const auto p = leg.points[i];
+            if (i == 0 && k == 0) {
+                if (!(p == result.start.point)) problems.push_back(name + ": does not begin at the start");
+                sites.push_back(geometry::Site::point(p));
+            } else if (i == 0) {
+                sites.push_back(site_on_passage(leg.enter, p, k));
+            } else if (i + 1 == leg.points.size() && k + 1 == result.legs.size()) {
+                if (!(p == result.goal.point)) problems.push_back(name + ": does not end at the goal");
+                sites.push_back(geometry::Site::point(p));
+            } else if (i + 1 == leg.points.size()) {
+                sites.push_back(site_on_passage(leg.exit, p, k));
+            } else {
+                sites.push_back(geometry::Site::point(p));
+            }
+        }
+        if (sites.size() == 1 && polygon->locate(sites[0]) == geometry::PointLocation::outside)
+            problems.push_back(name + ": its point is outside the area");
+        for (std::size_t i = 1; i < sites.size(); ++i)
+            if (!polygon->visible(sites[i - 1], sites[i]))
+                problems.push_back(name + ": segment " + std::to_string(i) + " leaves the area");
+        if (k > 0) {
+            const auto& before = result.legs[k - 1];
+            if (before.exit != leg.enter || leg.enter == model::no_index) {
+                problems.push_back(name + ": is not entered by the passage the previous leg leaves by");
+                continue;
+            }
+            const auto& passage = graph.passage(leg.enter);
+            const bool joins = (passage.from.target == before.area && passage.to.target == leg.area) ||
+                               (passage.to.target == before.area && passage.from.target == leg.area);
+            if (!joins) problems.push_back(name + ": passage " + passage.ref().str() + " does not join the two areas");
+            if (!(before.points.back() == leg.points.front()))
+                problems.push_back(name + ": does not begin where the previous leg ends");
+        }
+    }
+    return problems;
+}
+
+}  // namespace osmag::test

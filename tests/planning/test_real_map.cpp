@@ -1,0 +1,141 @@
+// The planner on the real map ShanghaiTech_merge_2.osm and its 22 reference queries.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/profile.hpp"
+#include "planning_support.hpp"
+#include "support/support.hpp"
+
+using namespace osmag;
+using planning::PlacePoint;
+
+namespace {
+
+struct Query {
+    int id = 0;
+    PlacePoint start, goal;
+    std::string start_passage, goal_passage;
+    bool original_found = false;
+    double fixed_length = 0.0;
+};
+
+std::vector<Query> read_queries(const std::string& path, const model::AreaGraph& graph) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::vector<Query> queries;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream s(line);
+        std::string item;
+        while (std::getline(s, item, ',')) f.push_back(item);
+        Query q;
+        q.id = std::stoi(f[0]);
+        const auto a = graph.frame().to_local(std::stod(f[1]), std::stod(f[2]));
+        const auto b = graph.frame().to_local(std::stod(f[4]), std::stod(f[5]));
+        q.start = {a.x, a.y, std::stod(f[3])};
+        q.goal = {b.x, b.y, std::stod(f[6])};
+        q.start_passage = f[7];
+        q.goal_passage = f[8];
+        q.original_found = f[9] == "1";
+        q.fixed_length = f[11].empty() ? 0.0 : std::stod(f[11]);
+        queries.push_back(q);
+    }
+    return queries;
+}
+
+std::string queries_path(const std::string& map_path) {
+    return map_path.substr(0, map_path.size() - 4) + ".queries.csv";
+}
+
+}  // namespace
+
+TEST_CASE("real map: the 22 reference queries", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    const auto queries = read_queries(queries_path(path), graph);
+    REQUIRE(queries.size() == 22);
+    planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    std::size_t answered = 0;
+    for (const auto& q : queries) {
+        INFO("query " << q.id);
+        const auto r = planner.plan(q.start, q.goal);
+        const auto flat = planner.plan(q.start, q.goal, planning::SearchMode::flat);
+        REQUIRE(r.start.found);
+        REQUIRE(r.goal.found);
+        CHECK(r.found == q.original_found);
+        CHECK(flat.found == r.found);
+        if (!r.found) {
+            CHECK(r.reason == planning::reason::no_route);
+            CHECK(r.message.find("different components") != std::string::npos);
+            continue;
+        }
+        ++answered;
+        INFO("length " << r.length_m << " unrefined " << r.unrefined_length_m << " original fixed "
+                       << q.fixed_length << " climbed " << r.climbed_m);
+        CHECK(r.length_m <= q.fixed_length + r.climbed_m + 1e-9);
+        CHECK(r.length_m <= r.unrefined_length_m + 1e-9);
+        CHECK(flat.cost == Approx(r.cost).epsilon(1e-12));
+        const auto problems = test::path_problems(graph, r, q.start, q.goal);
+        INFO((problems.empty() ? std::string() : problems.front()));
+        CHECK(problems.empty());
+    }
+    CHECK(answered == 20);
+}
+
+TEST_CASE("real map: queries 19 and 20 fall in different components", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    const auto queries = read_queries(queries_path(path), graph);
+    planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    // 19: F2-44 sits in the isolated part of building F's level 2 (query 18's component);
+    // 20: E1c-F1-01 is cut off from E1d's level 1.
+    const auto r19 = planner.plan(queries[18].start, queries[18].goal);
+    const auto r20 = planner.plan(queries[19].start, queries[19].goal);
+    CHECK(r19.reason == planning::reason::no_route);
+    CHECK(r20.reason == planning::reason::no_route);
+    WARN("query 19: " << r19.message);
+    WARN("query 20: " << r20.message);
+    const auto r18 = planner.plan(queries[17].start, queries[17].goal);
+    REQUIRE(r18.found);
+    CHECK(r18.areas.size() == 2);
+}
+
+TEST_CASE("real map: hierarchical equals flat for all passage pairs and every profile", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    for (const auto& name : planning::builtin_profile_names()) {
+        INFO(name);
+        planning::PlannerOptions options;
+        options.refine = false;
+        planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile(name)), options);
+        std::vector<PlacePoint> points;
+        for (const auto& p : graph.passages()) {
+            if (p.points.size() < 2 || p.levels.empty()) continue;
+            const auto c = test::crossing_point(p);
+            points.push_back({c.x, c.y, p.levels.lowest()});
+        }
+        std::size_t found = 0, mismatches = 0, compared = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            for (std::size_t j = 0; j < points.size(); ++j) {
+                const auto flat = planner.plan(points[i], points[j], planning::SearchMode::flat);
+                const auto fast = planner.plan(points[i], points[j], planning::SearchMode::hierarchical);
+                ++compared;
+                if (flat.found != fast.found ||
+                    (flat.found && std::abs(flat.cost - fast.cost) > 1e-9 * std::max(1.0, flat.cost)))
+                    ++mismatches;
+                found += flat.found;
+            }
+        }
+        CHECK(mismatches == 0);
+        CHECK(found > compared / 4);
+    }
+}

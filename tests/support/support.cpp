@@ -1,0 +1,86 @@
+#include "support/support.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace osmag::test {
+
+std::optional<std::string> real_map(const std::string& file_name) {
+    const char* env = std::getenv("OSMAG_REAL_DATA");
+    const fs::path dir = env ? fs::path(env) : fs::path(OSMAG_REAL_DATA_DIR);
+    const fs::path path = dir / file_name;
+    if (!fs::exists(path)) return std::nullopt;
+    return path.string();
+}
+
+std::string data_file(const std::string& file_name) { return (fs::path(OSMAG_DATA_DIR) / file_name).string(); }
+
+std::string fixture(const std::string& file_name) {
+    return (fs::path(OSMAG_FIXTURE_DIR) / file_name).string();
+}
+
+std::string temp_dir() {
+    static std::atomic<int> counter{0};
+    const fs::path dir = fs::path(OSMAG_BINARY_DIR) / "test-tmp" /
+                         (std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir.string();
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+CliResult run_cli(const std::vector<std::string>& args) {
+    const std::string dir = temp_dir();
+    const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        const int in = ::open("/dev/null", O_RDONLY);
+        const int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(in, 0);
+        ::dup2(out, 1);
+        ::dup2(err, 2);
+        std::vector<char*> argv;
+        std::string program = OSMAG_CLI;
+        argv.push_back(program.data());
+        std::vector<std::string> copies(args);
+        for (auto& a : copies) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        ::execv(program.c_str(), argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    CliResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    result.out = read_text(out_path);
+    result.err = read_text(err_path);
+    fs::remove_all(dir);
+    return result;
+}
+
+}  // namespace osmag::test
