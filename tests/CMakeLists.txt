@@ -13,7 +13,7 @@ target_compile_definitions(osmag_test_support PUBLIC
   OSMAG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # One test program per module: tests/<module>/*.cpp → osmag-test-<module>.
-foreach(module core io model geometry validation costs planning render cli)
+foreach(module core io model geometry validation passages costs planning render cli)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(test_sources)
     add_executable(osmag-test-${module} ${test_sources})
@@ -26,9 +26,9 @@ foreach(module core io model geometry validation costs planning render cli)
     else()
       target_link_libraries(osmag-test-${module} PRIVATE osmag_test_support osmag)
     endif()
-    if(module STREQUAL "cli")
-      add_dependencies(osmag-test-${module} osmag_cli)
-    endif()
+    # Tests of any module may run the command-line tool (build/bin/osmag) and the map
+    # generator (build/bin/osmag-generate).
+    add_dependencies(osmag-test-${module} osmag_cli osmag-generate)
     catch_discover_tests(osmag-test-${module} TEST_PREFIX "${module}."
       PROPERTIES LABELS ${module}
       EXTRA_ARGS --warn NoAssertions)

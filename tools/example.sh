@@ -8,5 +8,5 @@ set -x
 build/bin/osmag info "$map"
 build/bin/osmag validate "$map"
 if build/bin/osmag plan -h >/dev/null 2>&1; then
-  build/bin/osmag plan "$map" --from 10,10,1 --to 150,30,2
+  build/bin/osmag plan "$map" --from 2,2,1 --to 58,10,2
 fi

@@ -20,7 +20,7 @@ struct CostsCommandOptions {
     OutputOptions output;
     double radius = 0.0;
     double snap = 0.01;
-    std::vector<double> grid_check;  // empty: not asked; with the flag alone: default RES
+    std::string grid_check;  // RES as written; empty with the flag alone (default RES)
     bool grid_asked = false;
     bool json = false;
     bool strict = false;
@@ -160,7 +160,7 @@ std::string text_output(const model::AreaGraph& graph, const costs::TraversalCos
     o << "computed in " << std::fixed << std::setprecision(1) << milliseconds << " ms\n";
     if (grid) {
         const auto& m = grid->summary;
-        o << "grid check at " << m.resolution << " m: " << m.compared << " pairs compared, ratio grid/visibility min "
+        o << std::defaultfloat << std::setprecision(6) << "grid check at " << m.resolution << " m: " << m.compared << " pairs compared, ratio grid/visibility min "
           << number_text(m.min_ratio, 4) << " median " << number_text(m.median_ratio, 4) << " max "
           << number_text(m.max_ratio, 4) << "; grid < visibility - 2 RES: " << m.grid_shorter
           << "; grid > 1.083 visibility + 4 RES: " << m.grid_too_long << "; visibility only: " << m.visibility_only
@@ -176,7 +176,17 @@ int run(CostsCommandOptions& options) {
         throw CLI::ValidationError("--snap", "must be a finite number >= 0");
     std::optional<double> resolution;
     if (options.grid_asked) {
-        resolution = options.grid_check.empty() ? default_grid_resolution : options.grid_check.front();
+        resolution = default_grid_resolution;
+        if (!options.grid_check.empty()) {
+            std::size_t used = 0;
+            try {
+                resolution = std::stod(options.grid_check, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != options.grid_check.size())
+                throw CLI::ValidationError("--grid-check", "RES must be a number of metres, got '" + options.grid_check + "'");
+        }
         if (!(*resolution > 0) || !std::isfinite(*resolution))
             throw CLI::ValidationError("--grid-check", "RES must be a positive number of metres");
         if (options.radius > 0)

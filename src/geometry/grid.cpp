@@ -132,15 +132,21 @@ std::optional<double> GridAStar::cost(GridCell from, GridCell to) {
         const int dx = std::abs(x - to.x), dy = std::abs(y - to.y);
         return step * std::max(dx, dy) + (diagonal - step) * std::min(dx, dy);
     };
-    using Entry = std::pair<double, std::size_t>;
+    // Among equal f, the deeper entry first (larger g): fewer expansions on open floors,
+    // still optimal with a consistent heuristic.
+    struct Entry {
+        double f, g;
+        std::size_t cell;
+        bool operator>(const Entry& o) const noexcept { return f != o.f ? f > o.f : g < o.g; }
+    };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     const std::size_t start = index(from.x, from.y), goal = index(to.x, to.y);
     stamp_[start] = search_;
     g_[start] = 0;
     closed_[start] = 0;
-    open.push({heuristic(from.x, from.y), start});
+    open.push({heuristic(from.x, from.y), 0.0, start});
     while (!open.empty()) {
-        const auto [f, current] = open.top();
+        const std::size_t current = open.top().cell;
         open.pop();
         if (closed_[current]) continue;
         closed_[current] = 1;
@@ -162,7 +168,7 @@ std::optional<double> GridAStar::cost(GridCell from, GridCell to) {
                     continue;
                 }
                 g_[k] = g;
-                open.push({g + heuristic(next.x, next.y), k});
+                open.push({g + heuristic(next.x, next.y), g, k});
             }
         }
     }

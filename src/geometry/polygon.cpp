@@ -39,6 +39,10 @@ Side locate_impl(const Ring& ring, const typename K::Point_2& p) {
                 continue;
             }
         }
+        if constexpr (std::is_same_v<K, Kernel>) {
+            // Shared nodes are the common case; equality needs no (exact, slow) orientation.
+            if ((ra.x == p.x() && ra.y == p.y()) || (rb.x == p.x() && rb.y == p.y())) return Side::on_boundary;
+        }
         const P a(ra.x, ra.y);
         const P b(rb.x, rb.y);
         const auto o = CGAL::orientation(a, b, p);
@@ -98,7 +102,7 @@ PieceFlags classify_pieces(const Ring& a, const Ring& b, const std::vector<Side>
         LocalPoint point;
         Side side;
     };
-    std::vector<Cut> cuts;
+    thread_local std::vector<Cut> cuts;  // reused: relate() runs for many pairs
     const auto flag = [&flags](Side side) {
         (side == Side::inside ? flags.in_interior : flags.in_exterior) = true;
     };
@@ -171,6 +175,9 @@ Box bounding_box(const std::vector<LocalPoint>& points) noexcept {
 Side locate(const Ring& ring, LocalPoint p) { return locate_impl<Kernel>(ring, to_point(p)); }
 
 bool on_segment(LocalPoint a, LocalPoint b, LocalPoint p) {
+    if (p == a || p == b) return true;
+    if (p.x < std::min(a.x, b.x) || p.x > std::max(a.x, b.x) || p.y < std::min(a.y, b.y) || p.y > std::max(a.y, b.y))
+        return false;
     const Point pa = to_point(a), pb = to_point(b), pp = to_point(p);
     return CGAL::collinear(pa, pb, pp) && CGAL::collinear_are_ordered_along_line(pa, pp, pb);
 }
@@ -314,7 +321,10 @@ Relation relate(const Ring& a, const Ring& b) {
     const std::size_t na = a.size(), nb = b.size();
     const Box box_a = bounding_box(a), box_b = bounding_box(b);
     bool a_vertex_inside_b = false, b_vertex_inside_a = false, b_vertex_outside_a = false;
-    std::vector<Side> sides_a(na, Side::outside), sides_b(nb, Side::outside);
+    // Scratch space reused across calls (relate() runs for every candidate pair).
+    thread_local std::vector<Side> sides_a, sides_b;
+    sides_a.assign(na, Side::outside);
+    sides_b.assign(nb, Side::outside);
     for (std::size_t i = 0; i < na; ++i) {
         const bool in_box = box_b.intersects(segment_box(a[i], a[i]));
         sides_a[i] = in_box ? locate(b, a[i]) : Side::outside;
@@ -329,8 +339,10 @@ Relation relate(const Ring& a, const Ring& b) {
         b_vertex_outside_a = b_vertex_outside_a || sides_b[j] == Side::outside;
     }
     // Only edges and vertices inside the other's box can meet it.
-    std::vector<std::size_t> near_edges_a, near_edges_b, near_vertices_a, near_vertices_b;
-    std::vector<Box> edge_boxes_b;
+    thread_local std::vector<std::size_t> near_edges_a, near_edges_b, near_vertices_a, near_vertices_b;
+    thread_local std::vector<Box> edge_boxes_b;
+    near_edges_a.clear(), near_edges_b.clear(), near_vertices_a.clear(), near_vertices_b.clear();
+    edge_boxes_b.clear();
     for (std::size_t i = 0; i < na; ++i) {
         if (segment_box(a[i], a[(i + 1) % na]).intersects(box_b)) near_edges_a.push_back(i);
         if (box_b.intersects(segment_box(a[i], a[i]))) near_vertices_a.push_back(i);

@@ -70,9 +70,10 @@ Orientation orient(const XP& p, const XP& q, const XP& r) {
             }
     if (!(positive && negative)) return positive ? CGAL::LEFT_TURN : (negative ? CGAL::RIGHT_TURN : CGAL::COLLINEAR);
     if ((p.plain() || p.t == 0.5) && (q.plain() || q.t == 0.5) && (r.plain() || r.t == 0.5)) {
-        // Midpoints: the determinant is a multiple of the plain sum of the terms. Each term
-        // in doubles has an error below 3.3e-16 of its magnitude sum (Shewchuk's orient2d
-        // bound); with the final sum's rounding, 1e-15 of the total is a safe bound.
+        // Midpoints: the determinant is a positive multiple of the plain sum of the terms.
+        // Each term in doubles errs by at most 4ε of its magnitude sum, each of the at most
+        // 7 additions by ε of the magnitudes so far (ε = 2⁻⁵³): 11ε < 1.3e-15; 2e-15 is
+        // safe while nothing underflows (magnitudes far above the smallest normal).
         double sum = 0.0, magnitude = 0.0;
         for (int i = 0; i < (p.plain() ? 1 : 2); ++i)
             for (int j = 0; j < (q.plain() ? 1 : 2); ++j)
@@ -83,9 +84,9 @@ Orientation orient(const XP& p, const XP& q, const XP& r) {
                     sum += left - right;
                     magnitude += std::abs(left) + std::abs(right);
                 }
-        const double bound = 1e-15 * (magnitude + std::abs(sum));
-        if (sum > bound) return CGAL::LEFT_TURN;
-        if (sum < -bound) return CGAL::RIGHT_TURN;
+        const double bound = 2e-15 * magnitude;
+        if (magnitude > 1e-250 && sum > bound) return CGAL::LEFT_TURN;
+        if (magnitude > 1e-250 && sum < -bound) return CGAL::RIGHT_TURN;
     }
     {
         const Interval px = interval(p, 0), py = interval(p, 1);

@@ -117,6 +117,24 @@ void start_tag(std::string& out, const Tag& tag, const ElementRef& owner) {
     attribute(out, "v", tag.value, owner);
 }
 
+void osm_start_tag(std::string& out, const Document& document) {
+    out += "<osm";
+    if (document.osm_attributes.empty()) {
+        out += " version='0.6' generator='JOSM'";
+        return;
+    }
+    for (const Attribute& a : document.osm_attributes) {
+        out += ' ';
+        out += a.name;
+        out += "='";
+        if (!append_escaped_attribute(out, a.value))
+            throw WriteError("cannot write attribute " + a.name +
+                             " of <osm> as XML: it is not valid UTF-8 or holds a control character that XML 1.0 "
+                             "cannot represent");
+        out += '\'';
+    }
+}
+
 void nd_start_tag(std::string& out, ElementId ref) {
     out += "<nd";
     number_attribute(out, "ref", ref);

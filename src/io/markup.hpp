@@ -22,6 +22,9 @@ void start_tag(std::string& out, const Tag& tag, const ElementRef& owner);
 void nd_start_tag(std::string& out, ElementId ref);
 void start_tag(std::string& out, const Member& member, const ElementRef& owner);
 
+/// Appends "<osm version='0.6' …" (the document's attributes; JOSM's for a new document).
+void osm_start_tag(std::string& out, const Document& document);
+
 /// Appends `number` as the writer writes ids: shortest decimal text.
 void append_number(std::string& out, ElementId number);
 

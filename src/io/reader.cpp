@@ -86,16 +86,21 @@ bool has_quote_or_greater(const char* text, std::size_t size) noexcept {
         const std::uint64_t x = word ^ pattern;
         return ((x - ones) & ~x & highs) != 0;
     };
-    std::size_t i = 0;
-    for (; i + 8 <= size; i += 8) {
+    const auto word_has = [&](std::size_t at) {
         std::uint64_t word;
-        std::memcpy(&word, text + i, 8);
-        if (has_byte(word, ones * '"') || has_byte(word, ones * '>')) return true;
+        std::memcpy(&word, text + at, 8);
+        return has_byte(word, ones * '"') || has_byte(word, ones * '>');
+    };
+    if (size < 8) {
+        for (std::size_t i = 0; i < size; ++i) {
+            if (text[i] == '"' || text[i] == '>') return true;
+        }
+        return false;
     }
-    for (; i < size; ++i) {
-        if (text[i] == '"' || text[i] == '>') return true;
+    for (std::size_t i = 0; i + 8 < size; i += 8) {
+        if (word_has(i)) return true;
     }
-    return false;
+    return word_has(size - 8);  // the last eight bytes, overlapping the loop's
 }
 
 /// Whether `text`, an integer that parsed, is written as the writer writes it (no '+',
@@ -114,10 +119,13 @@ bool is_whitespace(std::string_view text) noexcept {
 /// An attribute value as SAX2 hands it over, decoded. Without XML_PARSE_NOENT libxml2
 /// passes "&amp;" (and "&#38;") on as the five characters "&#38;", for its tree builder
 /// to re-parse; no other '&' can be left in a value, so that is the only fix needed.
-std::string attribute_value(const xmlChar* begin, const xmlChar* end) {
-    std::string_view raw(chars(begin), static_cast<std::size_t>(end - begin));
-    if (raw.find('&') == std::string_view::npos) return std::string(raw);
-    std::string value;
+void assign_attribute_value(std::string& value, const xmlChar* begin, const xmlChar* end) {
+    const std::string_view raw(chars(begin), static_cast<std::size_t>(end - begin));
+    if (std::memchr(raw.data(), '&', raw.size()) == nullptr) {
+        value.assign(raw.data(), raw.size());
+        return;
+    }
+    value.clear();
     value.reserve(raw.size());
     for (std::size_t i = 0; i < raw.size(); ++i) {
         if (raw.compare(i, 5, "&#38;") == 0) {
@@ -127,6 +135,11 @@ std::string attribute_value(const xmlChar* begin, const xmlChar* end) {
             value += raw[i];
         }
     }
+}
+
+std::string attribute_value(const xmlChar* begin, const xmlChar* end) {
+    std::string value;
+    assign_attribute_value(value, begin, end);
     return value;
 }
 
@@ -182,6 +195,9 @@ public:
     /// Parses the next piece of the file; throws ReadError once parsing has failed.
     void feed(const char* data, std::size_t size) {
         total_ += size;
+        // The last bytes: what follows </osm> is not reported by libxml2.
+        tail_.append(data + (size > 64 ? size - 64 : 0), std::min<std::size_t>(size, 64));
+        if (tail_.size() > 128) tail_.erase(0, tail_.size() - 64);
         if (!ctxt_) {
             // The first bytes go to the constructor for encoding detection.
             const std::size_t head = std::min<std::size_t>(size, 4);
@@ -218,6 +234,11 @@ public:
         if (ctxt_->version) doc.xml_version = chars(ctxt_->version);
         if (ctxt_->encoding) doc.encoding = chars(ctxt_->encoding);
         check_references();
+        const std::size_t last_markup = tail_.rfind('>');
+        if (doc.epilog.empty() && last_markup != std::string::npos) {
+            const std::string_view after = std::string_view(tail_).substr(last_markup + 1);
+            if (after != "\n" && is_whitespace(after)) doc.trailing_text = doc.add_text(after);
+        }
     }
 
 private:
@@ -228,6 +249,7 @@ private:
     ReadResult& result_;
     xmlParserCtxtPtr ctxt_ = nullptr;
     std::size_t total_ = 0;
+    std::string tail_;  // the last 64 to 128 bytes of input
     std::optional<ReadError> fatal_;
     std::exception_ptr exception_;
 
@@ -365,7 +387,14 @@ private:
         auto* self = static_cast<Parser*>(user);
         if (!error || error->level == XML_ERR_WARNING || self->fatal_) return;
         try {
-            self->fatal_.emplace(self->source_, error->line, "malformed XML: " + trimmed(error->message));
+            const std::string message = trimmed(error->message);
+            const bool limit = message.find("Huge input lookup") != std::string::npos ||
+                               message.find("too long") != std::string::npos ||
+                               message.find("huge") != std::string::npos;
+            self->fatal_.emplace(self->source_, error->line,
+                                 limit ? "too large: a name, start tag, value or text exceeds libxml2's size limits (" +
+                                             message + ")"
+                                       : "malformed XML: " + message);
         } catch (...) {
             self->exception_ = std::current_exception();
         }
@@ -558,6 +587,9 @@ private:
                             chars(namespaces[2 * i + 1])});
         }
         read_attributes(nb_attributes, attributes, list);
+        Document& doc = result_.document;
+        const bool usual = nb_namespaces == 0 && plain_start_tag(localname, nb_attributes, attributes);
+        doc.osm_start_tag = unusual_start_tag(usual, [&](std::string& out) { markup::osm_start_tag(out, doc); });
     }
 
     static void read_attributes(int nb_attributes, const xmlChar** attributes, std::vector<Attribute>& out) {

@@ -104,19 +104,9 @@ public:
             verbatim(extra, nullptr);
             out_ += '\n';
         }
-        out_ += "<osm";
-        if (doc_.osm_attributes.empty()) {
-            out_ += " version='0.6' generator='JOSM'";
-        } else {
-            for (const Attribute& a : doc_.osm_attributes) {
-                out_ += ' ';
-                out_ += a.name;
-                out_ += "='";
-                if (!append_escaped_attribute(out_, a.value)) unwritable("attribute " + a.name + " of <osm>");
-                out_ += '\'';
-            }
-        }
-        out_ += '>';
+        const std::size_t mark = out_.size();
+        markup::osm_start_tag(out_, doc_);
+        finish_start_tag(mark, doc_.osm_start_tag, false);
         const std::array<std::size_t, 4> counts{doc_.nodes.size(), doc_.ways.size(), doc_.relations.size(),
                                                 doc_.extras.size()};
         walk_layout(doc_.layout, counts, {0, 1, 2, 3}, [&](std::size_t kind, std::size_t index, TextIndex before, RawTagIndex) {
@@ -131,10 +121,15 @@ public:
             }
         });
         text(doc_.closing_text, root_closing_indent);
-        out_ += "</osm>\n";
-        for (const Extra& extra : doc_.epilog) {
-            verbatim(extra, nullptr);
+        out_ += "</osm>";
+        if (doc_.epilog.empty()) {
+            text(doc_.trailing_text, "\n");
+        } else {
             out_ += '\n';
+            for (const Extra& extra : doc_.epilog) {
+                verbatim(extra, nullptr);
+                out_ += '\n';
+            }
         }
     }
 

@@ -47,7 +47,9 @@ bool append_escaped(std::string& out, std::string_view text) {
         switch (c) {
             case '&': replacement = "&amp;"; break;
             case '<': replacement = "&lt;"; break;
-            case '>': replacement = "&gt;"; break;
+            case '>':  // in text only "]]>" needs it
+                replacement = attribute || (i >= 2 && text[i - 1] == ']' && text[i - 2] == ']') ? "&gt;" : nullptr;
+                break;
             case '\r': replacement = "&#xD;"; break;
             case '\'': replacement = attribute ? "&apos;" : nullptr; break;
             case '"': replacement = attribute ? "&quot;" : nullptr; break;

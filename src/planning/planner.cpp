@@ -190,9 +190,26 @@ struct Planner::Impl {
     mutable std::vector<std::uint32_t> goal_position;
     mutable std::vector<std::uint32_t> open_stamp;  // per area: holds start or goal
     mutable std::uint32_t generation = 0;
+    struct QueueItem {
+        double f, g;
+        std::uint32_t node;
+        bool operator>(const QueueItem& other) const {
+            return f > other.f || (f == other.f && node > other.node);
+        }
+    };
+    mutable std::vector<QueueItem> queue;
+    mutable LocalPoint target;
+    mutable double target_z = 0.0;
+    std::uint32_t begin_search(LocalPoint goal_xy, double goal_z) const;
+    void open_ancestors(AreaIndex area) const;
+    double heuristic(std::uint32_t node) const;
+    void relax(std::uint32_t node, double cost, const Parent& from) const;
+    std::size_t run_search(bool hierarchical) const;
+    std::optional<double> between(PassageIndex from, PassageIndex to, SearchMode mode) const;
     mutable std::unordered_map<AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons;
 
     void build(bool compute_costs);
+    void report_passages();
     void evaluate_model();
     void build_graph();
     void build_components();
@@ -244,6 +261,7 @@ void Planner::Impl::build(bool compute_costs) {
         for (std::size_t i = 0; i < t->size(); ++i) crossing[t->passages[i]] = t->crossing_points[i];
     }
     build_index();
+    report_passages();
     t0 = std::chrono::steady_clock::now();
     evaluate_model();
     build_graph();
@@ -260,6 +278,45 @@ void Planner::Impl::build(bool compute_costs) {
     goal_cost.assign(np, infinity);
     goal_position.assign(np, 0);
     open_stamp.assign(na, 0);
+}
+
+/// Passages the planner cannot use both ways, as diagnostics (the map still plans).
+void Planner::Impl::report_passages() {
+    diagnostics = Diagnostics{};
+    for (const auto& p : graph->passages()) {
+        Diagnostic d;
+        d.severity = Severity::warning;
+        d.elements = {p.ref().str()};
+        d.file = graph->document().source_name;
+        d.line = p.line;
+        std::vector<AreaIndex> sides;
+        for (const auto* r : {&p.from, &p.to})
+            if (r->resolved()) sides.push_back(r->target);
+        if (sides.size() < 2) {
+            d.code = "plan.passage_dead_end";
+            d.message = "passage " + p.ref().str() + " names no area at one end; it is a dead end";
+        } else {
+            for (AreaIndex a : sides) {
+                const auto* t = table[a];
+                if (!t) {
+                    d.code = "plan.passage_to_non_leaf";
+                    d.message = "passage " + p.ref().str() + " leads into " + describe_area(*graph, a) +
+                                ", which is not a free-space leaf; it is a dead end";
+                    d.elements.push_back(graph->area(a).ref().str());
+                    break;
+                }
+                const auto i = t->position(p.index);
+                if (i && !t->passage_status[*i].empty()) {
+                    d.code = "plan.passage_unusable";
+                    d.message = "passage " + p.ref().str() + " cannot be used from " + describe_area(*graph, a) +
+                                " (" + t->passage_status[*i] + ")";
+                    d.elements.push_back(graph->area(a).ref().str());
+                    break;
+                }
+            }
+        }
+        if (!d.code.empty()) diagnostics.add(std::move(d));
+    }
 }
 
 void Planner::Impl::evaluate_model() {
@@ -711,103 +768,45 @@ void append_leg_points(const Leg& leg, double level_enter, double level_exit, bo
 
 }  // namespace
 
-PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const {
-    PlanResult result;
-    result.start = locate(start);
-    result.goal = locate(goal);
-    if (!result.start.found) {
-        result.reason = reason::start_outside;
-        result.message = "start " + result.start.message;
-        return result;
-    }
-    if (!result.goal.found) {
-        result.reason = reason::goal_outside;
-        result.message = "goal " + result.goal.message;
-        return result;
-    }
-    const AreaIndex sa = result.start.area, ga = result.goal.area;
-    if (!area_usable(sa)) {
-        result.reason = reason::start_forbidden;
-        result.message = "the start area " + describe_area(*graph, sa) +
-                         (blocked[sa] ? " is blocked" : " is forbidden for this robot");
-        return result;
-    }
-    if (!area_usable(ga)) {
-        result.reason = reason::goal_forbidden;
-        result.message = "the goal area " + describe_area(*graph, ga) +
-                         (blocked[ga] ? " is blocked" : " is forbidden for this robot");
-        return result;
-    }
-    const double zs = graph->elevation(start.level), zg = graph->elevation(goal.level);
-    const LocalPoint ps = result.start.point, pg = result.goal.point;
-    const auto start_paths = costs.from_point(sa, ps);
-    const auto goal_paths = costs.from_point(ga, pg);
-    const auto* st = table[sa];
-    const auto* gt = table[ga];
-
+std::uint32_t Planner::Impl::begin_search(LocalPoint goal_xy, double goal_z) const {
     if (++generation == 0) {
         std::fill(stamp.begin(), stamp.end(), 0);
         std::fill(goal_stamp.begin(), goal_stamp.end(), 0);
         std::fill(open_stamp.begin(), open_stamp.end(), 0);
         generation = 1;
     }
+    target = goal_xy;
+    target_z = goal_z;
+    queue.clear();
+    return static_cast<std::uint32_t>(graph->passages().size());
+}
+
+void Planner::Impl::open_ancestors(AreaIndex area) const {
+    for (AreaIndex x = area; x != none; x = graph->area(x).parent) open_stamp[x] = generation;
+}
+
+double Planner::Impl::heuristic(std::uint32_t node) const {
+    if (node == graph->passages().size() || lower_bound == 0.0) return 0.0;
+    const double dx = crossing[node].x - target.x, dy = crossing[node].y - target.y, dz = z[node] - target_z;
+    return lower_bound * std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+void Planner::Impl::relax(std::uint32_t node, double cost, const Parent& from) const {
+    if (stamp[node] != generation) {
+        stamp[node] = generation;
+        g[node] = infinity;
+    }
+    if (cost < g[node]) {
+        g[node] = cost;
+        parent[node] = from;
+        queue.push_back({cost + heuristic(node), cost, node});
+        std::push_heap(queue.begin(), queue.end(), std::greater<QueueItem>());
+    }
+}
+
+std::size_t Planner::Impl::run_search(bool hierarchical) const {
     const std::uint32_t gen = generation;
     const std::uint32_t goal_node = static_cast<std::uint32_t>(graph->passages().size());
-    const bool hierarchical = mode == SearchMode::hierarchical && options.hierarchy && !summaries.empty();
-    result.hierarchical = hierarchical;
-    if (hierarchical) {
-        for (AreaIndex x = sa; x != none; x = graph->area(x).parent) open_stamp[x] = gen;
-        for (AreaIndex x = ga; x != none; x = graph->area(x).parent) open_stamp[x] = gen;
-    }
-    const auto heuristic = [&](std::uint32_t node) {
-        if (node == goal_node || lower_bound == 0.0) return 0.0;
-        const double dx = crossing[node].x - pg.x, dy = crossing[node].y - pg.y, dz = z[node] - zg;
-        return lower_bound * std::sqrt(dx * dx + dy * dy + dz * dz);
-    };
-    struct Item {
-        double f, g;
-        std::uint32_t node;
-        bool operator>(const Item& other) const { return f > other.f || (f == other.f && node > other.node); }
-    };
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    const auto relax = [&](std::uint32_t node, double cost, Parent from) {
-        if (stamp[node] != gen) {
-            stamp[node] = gen;
-            g[node] = infinity;
-        }
-        if (cost < g[node]) {
-            g[node] = cost;
-            parent[node] = from;
-            queue.push({cost + heuristic(node), cost, node});
-        }
-    };
-    // Goal side: the cost from each passage of the goal area to the goal point.
-    for (std::size_t i = 0; i < gt->size(); ++i) {
-        const PassageIndex p = gt->passages[i];
-        if (!goal_paths[i] || !passage_open(p) || !gt->passage_status[i].empty()) continue;
-        const double c = segment_cost(ga, goal_paths[i]->length, zg - z[p]);
-        if (!std::isfinite(c)) continue;
-        goal_stamp[p] = gen;
-        goal_cost[p] = c;
-        goal_position[p] = static_cast<std::uint32_t>(i);
-    }
-    bool start_connected = false;
-    for (std::size_t i = 0; i < st->size(); ++i) {
-        const PassageIndex p = st->passages[i];
-        if (!start_paths[i] || !passage_open(p) || !st->passage_status[i].empty()) continue;
-        const double c = segment_cost(sa, start_paths[i]->length, z[p] - zs);
-        if (!std::isfinite(c)) continue;
-        start_connected = true;
-        relax(p, c + penalty[p], {none, Via::start, static_cast<std::uint32_t>(i), 0, 0});
-    }
-    std::optional<geometry::PolygonPath> direct;
-    if (sa == ga) {
-        direct = polygon(sa).shortest_path(geometry::Site::point(ps), geometry::Site::point(pg));
-        if (direct) {
-            const double c = segment_cost(sa, direct->length, zg - zs);
-            if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
-        }
-    }
     std::size_t expanded = 0;
     const auto top_jump = [&](AreaIndex leaf) {
         AreaIndex best = none;
@@ -818,8 +817,9 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         return best;
     };
     while (!queue.empty()) {
-        const Item top = queue.top();
-        queue.pop();
+        std::pop_heap(queue.begin(), queue.end(), std::greater<QueueItem>());
+        const QueueItem top = queue.back();
+        queue.pop_back();
         const std::uint32_t u = top.node;
         if (top.g > g[u]) continue;  // stale entry
         if (u == goal_node) break;
@@ -860,6 +860,100 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
             }
         }
     }
+    return expanded;
+}
+
+std::optional<double> Planner::Impl::between(PassageIndex from, PassageIndex to, SearchMode mode) const {
+    if (!passage_open(from) || !passage_open(to)) return std::nullopt;
+    if (edge_begin[from] == edge_begin[from + 1]) return std::nullopt;
+    const std::uint32_t goal_node = begin_search(crossing[to], z[to]);
+    const bool hierarchical = mode == SearchMode::hierarchical && options.hierarchy && !summaries.empty();
+    for (PassageIndex p : {from, to}) {
+        const auto& passage = graph->passage(p);
+        if (hierarchical) {
+            if (passage.from.resolved()) open_ancestors(passage.from.target);
+            if (passage.to.resolved()) open_ancestors(passage.to.target);
+        }
+    }
+    goal_stamp[to] = generation;
+    goal_cost[to] = 0.0;
+    goal_position[to] = 0;
+    relax(from, 0.0, {none, Via::start, 0, 0, 0});
+    run_search(hierarchical);
+    if (stamp[goal_node] != generation || !std::isfinite(g[goal_node])) return std::nullopt;
+    return g[goal_node];
+}
+
+PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const {
+    PlanResult result;
+    result.start = locate(start);
+    result.goal = locate(goal);
+    if (!result.start.found) {
+        result.reason = reason::start_outside;
+        result.message = "start " + result.start.message;
+        return result;
+    }
+    if (!result.goal.found) {
+        result.reason = reason::goal_outside;
+        result.message = "goal " + result.goal.message;
+        return result;
+    }
+    const AreaIndex sa = result.start.area, ga = result.goal.area;
+    if (!area_usable(sa)) {
+        result.reason = reason::start_forbidden;
+        result.message = "the start area " + describe_area(*graph, sa) +
+                         (blocked[sa] ? " is blocked" : " is forbidden for this robot");
+        return result;
+    }
+    if (!area_usable(ga)) {
+        result.reason = reason::goal_forbidden;
+        result.message = "the goal area " + describe_area(*graph, ga) +
+                         (blocked[ga] ? " is blocked" : " is forbidden for this robot");
+        return result;
+    }
+    const double zs = graph->elevation(start.level), zg = graph->elevation(goal.level);
+    const LocalPoint ps = result.start.point, pg = result.goal.point;
+    const auto start_paths = costs.from_point(sa, ps);
+    const auto goal_paths = costs.from_point(ga, pg);
+    const auto* st = table[sa];
+    const auto* gt = table[ga];
+
+    const std::uint32_t goal_node = begin_search(pg, zg);
+    const std::uint32_t gen = generation;
+    const bool hierarchical = mode == SearchMode::hierarchical && options.hierarchy && !summaries.empty();
+    result.hierarchical = hierarchical;
+    if (hierarchical) {
+        open_ancestors(sa);
+        open_ancestors(ga);
+    }
+    // Goal side: the cost from each passage of the goal area to the goal point.
+    for (std::size_t i = 0; i < gt->size(); ++i) {
+        const PassageIndex p = gt->passages[i];
+        if (!goal_paths[i] || !passage_open(p) || !gt->passage_status[i].empty()) continue;
+        const double c = segment_cost(ga, goal_paths[i]->length, zg - z[p]);
+        if (!std::isfinite(c)) continue;
+        goal_stamp[p] = gen;
+        goal_cost[p] = c;
+        goal_position[p] = static_cast<std::uint32_t>(i);
+    }
+    bool start_connected = false;
+    for (std::size_t i = 0; i < st->size(); ++i) {
+        const PassageIndex p = st->passages[i];
+        if (!start_paths[i] || !passage_open(p) || !st->passage_status[i].empty()) continue;
+        const double c = segment_cost(sa, start_paths[i]->length, z[p] - zs);
+        if (!std::isfinite(c)) continue;
+        start_connected = true;
+        relax(p, c + penalty[p], {none, Via::start, static_cast<std::uint32_t>(i), 0, 0});
+    }
+    std::optional<geometry::PolygonPath> direct;
+    if (sa == ga) {
+        direct = polygon(sa).shortest_path(geometry::Site::point(ps), geometry::Site::point(pg));
+        if (direct) {
+            const double c = segment_cost(sa, direct->length, zg - zs);
+            if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
+        }
+    }
+    const std::size_t expanded = run_search(hierarchical);
     result.expanded = expanded;
     if (stamp[goal_node] != gen || !std::isfinite(g[goal_node])) {
         result.reason = start_connected ? reason::no_route : reason::start_isolated;
@@ -945,19 +1039,41 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         goal_leg.z_exit = zg;
         legs.push_back(std::move(goal_leg));
     }
-    // Time and unrefined length from the legs.
-    double time = 0.0, climbed = 0.0, length = 0.0;
-    for (const auto& leg : legs) {
-        const double h = length_2d(leg.points), rise = leg.z_exit - leg.z_enter;
-        time += model->segment_time(*graph, leg.area, {h, rise});
-        if (leg.exit != none) time += model->passage_time(*graph, leg.exit);
-        climbed += std::abs(rise);
-        length += graph->area(leg.area).type == model::AreaType::stairs ? std::hypot(h, rise) : h + std::abs(rise);
+    // A route may pass through a passage whose crossing point it reaches and leaves within
+    // the same area (inter-floor passages of one well can share their nodes, so such hops
+    // tie with the direct one): merge those legs, the passage is not crossed.
+    std::vector<Leg> merged;
+    for (auto& leg : legs) {
+        if (!merged.empty() && merged.back().area == leg.area) {
+            auto& before = merged.back();
+            before.points.insert(before.points.end(), leg.points.begin() + (leg.points.empty() ? 0 : 1), leg.points.end());
+            before.exit = leg.exit;
+            before.z_exit = leg.z_exit;
+            continue;
+        }
+        merged.push_back(std::move(leg));
     }
-    result.time_s = time;
+    legs = std::move(merged);
+    // Unrefined length from the legs, then refinement, then time from the final legs.
+    const auto leg_length = [&](const Leg& leg) {
+        const double h = length_2d(leg.points), rise = leg.z_exit - leg.z_enter;
+        return graph->area(leg.area).type == model::AreaType::stairs ? std::hypot(h, rise) : h + std::abs(rise);
+    };
+    double climbed = 0.0, length = 0.0;
+    for (const auto& leg : legs) {
+        climbed += std::abs(leg.z_exit - leg.z_enter);
+        length += leg_length(leg);
+    }
     result.climbed_m = climbed;
     result.unrefined_length_m = length;
-    if (options.refine && legs.size() > 1) refine_corridor(*graph, legs);
+    if (options.refine && legs.size() > 1 && model->radius_m() == 0.0)
+        refine_corridor(*graph, legs, [this](AreaIndex a) -> const geometry::PolygonShortestPaths& { return polygon(a); });
+    double time = 0.0;
+    for (const auto& leg : legs) {
+        time += model->segment_time(*graph, leg.area, {length_2d(leg.points), leg.z_exit - leg.z_enter});
+        if (leg.exit != none) time += model->passage_time(*graph, leg.exit);
+    }
+    result.time_s = time;
     for (const auto& leg : legs) {
         if (result.areas.empty() || result.areas.back() != leg.area) result.areas.push_back(leg.area);
         if (leg.exit != none) result.passages.push_back(leg.exit);
@@ -1009,6 +1125,11 @@ const PlannerStats& Planner::stats() const noexcept { return impl_->stats; }
 const Diagnostics& Planner::diagnostics() const noexcept { return impl_->diagnostics; }
 
 Location Planner::locate(const PlacePoint& point) const { return impl_->locate(point); }
+
+std::optional<double> Planner::passage_to_passage(PassageIndex from, PassageIndex to, SearchMode mode) const {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    return impl_->between(from, to, mode);
+}
 
 PlanResult Planner::plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const {
     std::lock_guard<std::mutex> lock(impl_->mutex);

@@ -118,6 +118,19 @@ Context::Context(const model::AreaGraph& g, const ValidationOptions& o, Diagnost
         if (!shape.usable) continue;
         shape.spikes = geometry::collinear_spikes(shape.ring);
         shape.crossings = geometry::self_intersections(shape.ring);
+        // A spike a-b-a repeats a: the edges meeting there touch. The spike explains them,
+        // so they are not listed again as self-intersections.
+        const std::size_t n = shape.ring.size();
+        std::vector<geometry::LocalPoint> spike_points;
+        for (const std::size_t s : shape.spikes)
+            for (const std::size_t v : {(s + n - 1) % n, s, (s + 1) % n}) spike_points.push_back(shape.ring[v]);
+        shape.crossings.erase(
+            std::remove_if(shape.crossings.begin(), shape.crossings.end(),
+                           [&](const geometry::SelfIntersection& hit) {
+                               return !hit.proper && std::find(spike_points.begin(), spike_points.end(), hit.point) !=
+                                                         spike_points.end();
+                           }),
+            shape.crossings.end());
         shape.simple = shape.spikes.empty() && shape.crossings.empty();
     }
 }

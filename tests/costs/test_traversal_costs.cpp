@@ -300,3 +300,33 @@ TEST_CASE("Real map: grid A* at 0.1 m agrees with the exact costs", "[costs][rea
     CHECK(*check.summary.min_ratio > 0.9);
     CHECK(*check.summary.max_ratio < 1.25);
 }
+
+TEST_CASE("A robot radius that closes a neck disconnects the two halves", "[costs]") {
+    const auto map = load(test::fixture("costs/dumbbell.osm"));
+    const auto& graph = map->graph;
+    const auto bells = area_named(graph, "bells");
+    TraversalCosts tc;
+    tc.compute(graph);
+    REQUIRE(tc.of(bells).size() == 2);
+    REQUIRE(tc.of(bells).cost(0, 1));
+    CHECK(*tc.of(bells).cost(0, 1) == Approx(8.0).margin(1e-3));  // straight through the neck
+
+    tc.compute(graph, CostOptions{0.1});  // the 0.4 m neck leaves 0.2 m for the centre
+    REQUIRE(tc.of(bells).cost(0, 1));
+    CHECK(*tc.of(bells).cost(0, 1) == Approx(8.0).margin(1e-3));
+
+    tc.compute(graph, CostOptions{0.3});  // 0.4 m < 2 × 0.3 m: two parts
+    const auto& c = tc.of(bells);
+    CHECK_FALSE(c.cost(0, 1));
+    CHECK(c.why_unreachable(0, 1) == costs::reason::not_connected);
+    CHECK(c.cost(0, 0) == 0.0);
+    CHECK(c.problems.count(costs::reason::not_connected) == 1);
+    CHECK(tc.stats().unreachable_pairs == 1);
+    // A point in the left half still reaches the left door, not the right one.
+    const auto from_left = tc.from_point(bells, {1.5, 1.5});
+    REQUIRE(from_left.size() == 2);
+    const std::size_t west = position_of(graph, c, "door-W");
+    REQUIRE(from_left[west]);
+    CHECK(from_left[west]->length == Approx(1.5).margin(1e-3));
+    CHECK_FALSE(from_left[1 - west]);
+}

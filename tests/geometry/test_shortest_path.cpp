@@ -136,6 +136,11 @@ TEST_CASE("The exact midpoint of a slanted wall lies on it", "[shortest_path]") 
     const PolygonShortestPaths room({a, b, {0.9, 1.3}, {0.2, 1.1}});
     REQUIRE(room.valid());
     CHECK(room.locate(Site::midpoint(a, b)) == PointLocation::on_boundary);
+    // Rounded to doubles, the same midpoint is just off the wall, outside the room.
+    CHECK(room.locate(Site::point(Site::midpoint(a, b).approximate())) == PointLocation::outside);
+    // Any point of the wall given by its parameter is exactly on it.
+    CHECK(room.locate(Site::on_segment(a, b, 0.3)) == PointLocation::on_boundary);
+    CHECK(room.visible(Site::on_segment(a, b, 0.3), Site::midpoint({0.9, 1.3}, {0.2, 1.1})));
     CHECK(room.locate(Site::midpoint({0.9, 1.3}, {0.2, 1.1})) == PointLocation::on_boundary);
     CHECK(room.visible(Site::midpoint(a, b), Site::midpoint({0.9, 1.3}, {0.2, 1.1})));
     // From the door midpoint along the wall to its own end points: on the boundary.

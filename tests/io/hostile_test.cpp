@@ -143,7 +143,9 @@ TEST_CASE("hostile: a 20 MB attribute value is a clean ReadError (libxml2's limi
     err = stderr_of([&] { e = read_error(xml, "huge.osm"); });
     CHECK(seconds_since(start) < 3.0);
     CHECK(e.file() == "huge.osm");
-    CHECK(e.problem().rfind("malformed XML: ", 0) == 0);
+    CHECK(e.line() == 2);
+    CHECK(e.problem() ==
+          "too large: a name, start tag, value or text exceeds libxml2's size limits (internal error: Huge input lookup)");
     CHECK(e.problem().find("xxxxxxxx") == std::string::npos);  // the value is not echoed
     CHECK(e.problem().size() < 200);
     CHECK(err.empty());

@@ -125,8 +125,8 @@ TEST_CASE("writer: xml_text escapes as JOSM does and checks UTF-8") {
     CHECK(append_escaped_attribute(out, "<&>'\"\t\n\r é"));
     CHECK(out == "&lt;&amp;&gt;&apos;&quot;&#x9;&#xA;&#xD; é");
     out.clear();
-    CHECK(append_escaped_text(out, "<&>'\"\t\n\r"));
-    CHECK(out == "&lt;&amp;&gt;'\"\t\n&#xD;");
+    CHECK(append_escaped_text(out, "<&>'\"\t\n\r]]>"));
+    CHECK(out == "&lt;&amp;>'\"\t\n&#xD;]]&gt;");
     out.clear();
     CHECK_FALSE(append_escaped_text(out, "\xc0\xaf"));         // overlong
     CHECK_FALSE(append_escaped_text(out, "\xed\xa0\x80"));     // surrogate
@@ -413,4 +413,29 @@ TEST_CASE("writer: hand-edited start tags are written as they were until the ele
     const auto back = read_string(edited);
     CHECK(back.document.nodes[0].lat == 1.5);
     CHECK(*back.document.nodes[0].tag("literal") == "a \"b\" > c");
+}
+
+TEST_CASE("writer: a literal \" or > anywhere in a value as written is kept as written") {
+    for (std::size_t length = 1; length <= 20; ++length) {
+        for (std::size_t at = 0; at < length; ++at) {
+            for (const char special : {'"', '>'}) {
+                std::string value(length, 'x');
+                value[at] = special;
+                const std::string xml = josm_header + "  <node id='1' lat='0' lon='0' note='" + value + "'>\n    <tag k='a' v='" +
+                                        value + "' />\n  </node>\n</osm>\n";
+                const auto result = read_string(xml);
+                CHECK(result.document.raw_tags.size() == 2);
+                CHECK(write_string(result.document) == xml);
+            }
+        }
+    }
+}
+
+TEST_CASE("writer: the end of the file after </osm> is kept as it was") {
+    for (const std::string end : {"", "\n", "\n\n", "  \n\t"}) {
+        const std::string xml = josm_header + "  <node id='1' lat='0' lon='0' />\n</osm>" + end;
+        CHECK(write_string(read_string(xml).document) == xml);
+    }
+    const std::string with_comment = josm_header + "</osm>\n<!-- after -->\n";
+    CHECK(write_string(read_string(with_comment).document) == with_comment);
 }

@@ -277,3 +277,35 @@ TEST_CASE("routes do not depend on way order or the reference variant", "[planni
         CHECK(names(named->graph, r2.areas) == names(base->graph, r0.areas));
     }
 }
+
+TEST_CASE("radius: passages narrower than 2·radius are closed", "[planning]") {
+    const auto map = test::load_map_string(test::building_map().xml);
+    const auto& graph = map->graph;
+    // 0.6 m: the 1 m room doors close, the 2 m elevator and stair doors stay open.
+    auto profile = planning::parse_profile(R"({"extends": "pedestrian", "radius_m": 0.6})");
+    Planner planner(graph, planning::make_cost_model(profile));
+    const auto boxed = planner.plan({4, 7, 1}, {4, 7, 2});
+    CHECK_FALSE(boxed.found);
+    CHECK(boxed.reason == planning::reason::start_isolated);
+    const auto open = planner.plan({10, 2, 1}, {10, 2, 2});
+    REQUIRE(open.found);
+    CHECK(names(graph, open.areas) == std::vector<std::string>{"C1", "S1", "S2", "C2"});
+    CHECK(open.length_m >= open.unrefined_length_m - 1e-9);  // no refinement with a radius
+}
+
+TEST_CASE("profile files: errors name the field", "[planning]") {
+    CHECK_THROWS_WITH(planning::parse_profile(R"({"speed_mps": -1})"), Catch::Contains("speed_mps"));
+    CHECK_THROWS_WITH(planning::parse_profile(R"({"sped_mps": 1})"), Catch::Contains("unknown field \"sped_mps\""));
+    CHECK_THROWS_WITH(planning::parse_profile(R"({"extends": "flying"})"), Catch::Contains("flying"));
+    CHECK_THROWS_WITH(planning::parse_profile(R"({"factors": [{"key": "surface", "factor": 0}]})"),
+                      Catch::Contains("factor"));
+    CHECK_THROWS_WITH(planning::parse_profile("{"), Catch::Contains("not valid JSON"));
+    CHECK_THROWS_AS(planning::load_profile("/nonexistent.json"), planning::ProfileError);
+    const auto p = planning::parse_profile(
+        R"({"name": "x", "forbidden": [{"key": "access", "value": "private", "on": "passage"}], "max_step_m": null})");
+    REQUIRE(p.forbidden.size() == 1);
+    CHECK(p.forbidden[0].scope == planning::Scope::passage);
+    CHECK(std::isinf(p.max_step_m));
+    CHECK(planning::builtin_profile_names().size() == 3);
+    CHECK_FALSE(planning::builtin_profile("car"));
+}

@@ -87,6 +87,11 @@ TEST_CASE("real map: the 22 reference queries", "[planning][real]") {
         CHECK(problems.empty());
     }
     CHECK(answered == 20);
+    // The 56 passages naming `out` / `out1`, 2 leading into non-leaf areas, 4 whose
+    // crossing point is off their area (costs.passage_outside_area): skipped, not fatal.
+    CHECK(planner.diagnostics().count("plan.passage_dead_end") == 56);
+    CHECK(planner.diagnostics().count("plan.passage_to_non_leaf") == 2);
+    CHECK(planner.diagnostics().count("plan.passage_unusable") == 4);
 }
 
 TEST_CASE("real map: queries 19 and 20 fall in different components", "[planning][real]") {
@@ -112,30 +117,89 @@ TEST_CASE("real map: hierarchical equals flat for all passage pairs and every pr
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto map = test::load_map_file(path);
     const auto& graph = map->graph;
+    const std::size_t n = graph.passages().size();
     for (const auto& name : planning::builtin_profile_names()) {
         INFO(name);
-        planning::PlannerOptions options;
-        options.refine = false;
-        planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile(name)), options);
-        std::vector<PlacePoint> points;
-        for (const auto& p : graph.passages()) {
-            if (p.points.size() < 2 || p.levels.empty()) continue;
-            const auto c = test::crossing_point(p);
-            points.push_back({c.x, c.y, p.levels.lowest()});
-        }
-        std::size_t found = 0, mismatches = 0, compared = 0;
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            for (std::size_t j = 0; j < points.size(); ++j) {
-                const auto flat = planner.plan(points[i], points[j], planning::SearchMode::flat);
-                const auto fast = planner.plan(points[i], points[j], planning::SearchMode::hierarchical);
-                ++compared;
-                if (flat.found != fast.found ||
-                    (flat.found && std::abs(flat.cost - fast.cost) > 1e-9 * std::max(1.0, flat.cost)))
+        planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile(name)));
+        std::size_t found = 0, mismatches = 0;
+        // Every pair for the pedestrian; every 5th source for the others (the real map has
+        // no tags that separate them, only speeds), to keep the test within seconds.
+        const model::PassageIndex stride = name == "pedestrian" ? 1 : 5;
+        for (model::PassageIndex a = 0; a < n; a += stride) {
+            for (model::PassageIndex b = 0; b < n; ++b) {
+                const auto flat = planner.passage_to_passage(a, b, planning::SearchMode::flat);
+                const auto fast = planner.passage_to_passage(a, b, planning::SearchMode::hierarchical);
+                if (flat.has_value() != fast.has_value() ||
+                    (flat && std::abs(*flat - *fast) > 1e-9 * std::max(1.0, *flat)))
                     ++mismatches;
-                found += flat.found;
+                found += flat.has_value();
             }
         }
         CHECK(mismatches == 0);
-        CHECK(found > compared / 4);
+        // The biggest component (193 leaves) alone joins far more than 10,000 ordered pairs.
+        CHECK(found > 10000 / stride);
     }
+}
+
+TEST_CASE("real map: random point queries, hierarchical equals flat, paths in free space", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    // Random points: a random vertex of a random leaf pulled 30% towards another vertex,
+    // kept when the planner locates it.
+    std::mt19937 random(7);
+    std::vector<PlacePoint> points;
+    while (points.size() < 40) {
+        const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
+        if (area.polygon.size() < 3 || area.levels.empty()) continue;
+        const auto a = area.polygon[random() % area.polygon.size()];
+        const auto b = area.polygon[random() % area.polygon.size()];
+        const PlacePoint p{a.x + 0.3 * (b.x - a.x), a.y + 0.3 * (b.y - a.y), area.levels.lowest()};
+        if (planner.locate(p).found) points.push_back(p);
+    }
+    std::size_t found = 0;
+    for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
+        for (std::size_t j = 1; j < points.size(); j += 2) {
+            const auto flat = planner.plan(points[i], points[j], planning::SearchMode::flat);
+            const auto fast = planner.plan(points[i], points[j]);
+            REQUIRE(flat.found == fast.found);
+            if (!fast.found) continue;
+            ++found;
+            REQUIRE(fast.cost == Approx(flat.cost).epsilon(1e-12));
+            REQUIRE(fast.length_m <= fast.unrefined_length_m + 1e-9);
+            const auto problems = test::path_problems(graph, fast, points[i], points[j]);
+            INFO((problems.empty() ? std::string() : problems.front()));
+            REQUIRE(problems.empty());
+        }
+    }
+    CHECK(found > 100);
+}
+
+TEST_CASE("real map: an elevator door out of service, then the other elevator", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    const auto queries = read_queries(queries_path(path), graph);
+    planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    const auto& q = queries[0];
+    const auto area_names = [&](const planning::PlanResult& r) {
+        std::vector<std::string> names;
+        for (auto a : r.areas) names.push_back(graph.area(a).name);
+        return names;
+    };
+    const auto before = planner.plan(q.start, q.goal);
+    REQUIRE(before.found);
+    CHECK(area_names(before)[6] == "E2-P4");
+    REQUIRE(planner.block("way/-179125"));
+    const auto detour = planner.plan(q.start, q.goal);
+    REQUIRE(detour.found);
+    CHECK(area_names(detour)[6] == "E2-P3");
+    CHECK(detour.cost >= before.cost);
+    REQUIRE(planner.block("E2-P3"));
+    const auto none = planner.plan(q.start, q.goal);
+    CHECK_FALSE(none.found);
+    CHECK(none.reason == planning::reason::no_route);
+    planner.unblock_all();
+    CHECK(planner.plan(q.start, q.goal).cost == Approx(before.cost).epsilon(1e-12));
 }

@@ -100,8 +100,9 @@ public:
 
     /// Computes every free-space leaf of `graph` (model::is_free_space, no children).
     /// Structure areas and non-leaves get no table. Never throws on bad geometry: pairs
-    /// that cannot be joined get nullopt and a reason. The graph must outlive nothing:
-    /// results are copies. O(Σ areas r² n) — see PolygonShortestPaths.
+    /// that cannot be joined get nullopt and a reason. Results are copies: the graph may
+    /// go away afterwards. O(Σ over areas of r² n + k (r n + r² log r)) for n vertices,
+    /// r reflex vertices and k passages — see PolygonShortestPaths.
     void compute(const model::AreaGraph& graph, const CostOptions& options = {});
     /// Like compute, but reuses the result of every area whose content (way ids, polygon,
     /// passage points, options) equals one of the previous compute/update. Returns the

@@ -56,6 +56,7 @@ private:
 /// cutting). Steps cost resolution and √2·resolution. Reuses its buffers between searches.
 class GridAStar {
 public:
+    /// Keeps a reference: `grid` must outlive the search. O(cells) memory.
     explicit GridAStar(const OccupancyGrid& grid);
     /// Length in metres of a shortest grid path between the centres of two free cells, or
     /// nullopt when `to` cannot be reached (or either cell is not free).

@@ -44,8 +44,8 @@ double distance_to_boundary(const Ring& ring, LocalPoint p);
 /// Distance from `p` to segment [a, b].
 double distance_to_segment(LocalPoint a, LocalPoint b, LocalPoint p);
 
-/// Twice the signed area would overflow nothing here; the value is in doubles (report only).
-/// Positive for counter-clockwise rings.
+/// Signed area in doubles (for reports; exact_area() in boolean.hpp is exact). Positive for
+/// counter-clockwise rings. O(n).
 double signed_area(const Ring& ring) noexcept;
 
 /// Exact orientation of a simple ring: +1 counter-clockwise, -1 clockwise, 0 when every
@@ -75,9 +75,10 @@ struct SelfIntersection {
     LocalPoint point;        ///< a meeting point (constructed exactly, rounded to doubles)
 };
 
-/// Every pair of edges that meet other than at their common vertex. Exact decisions;
-/// the points are built with the exact kernel. Precondition: no consecutive repeats.
-/// O((n + k) log n)-ish with a box filter, O(n^2) worst case.
+/// Every pair of non-adjacent edges that meet (adjacent edges that overlap are spikes, see
+/// collinear_spikes). Exact decisions; the points are built with the exact kernel.
+/// Precondition: no consecutive repeats. A sweep over x-sorted edge boxes: O(n log n + p)
+/// for p box-overlapping pairs, O(n^2) worst case.
 std::vector<SelfIntersection> self_intersections(const Ring& ring);
 
 /// Simple: at least 3 vertices, no consecutive repeat, no spike, no self-intersection.

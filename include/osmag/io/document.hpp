@@ -48,14 +48,15 @@ struct Tag {
 struct Extra {
     enum class Kind { comment, element };
     Kind kind = Kind::comment;
-    /// comment: the text between "<!--" and "-->", exactly; element: its outer XML
-    /// (rebuilt from the parse: single-quoted attributes, escaped text).
+    /// comment: the text between "<!--" and "-->", exactly; element: its outer XML (start
+    /// tags as written, text re-escaped, end tags without inner spacing).
     std::string text;
     int line = 0;  ///< 1-based line where it starts, 0 for new ones
 };
 
 /// Index into Document::texts of the character data (indentation) written before a child
 /// or an end tag; `default_text` means JOSM's layout (newline and two spaces per level).
+/// Elements added by code leave it at default_text and get JOSM's indentation.
 using TextIndex = std::uint32_t;
 constexpr TextIndex default_text = 0;
 
@@ -164,6 +165,8 @@ public:
     std::vector<Extra> prolog;               ///< comments / processing instructions before <osm>
     std::vector<Extra> epilog;               ///< … and after </osm>
     TextIndex closing_text = default_text;   ///< the text before </osm>
+    TextIndex trailing_text = default_text;  ///< the whitespace after </osm> (default: a newline)
+    RawTagIndex osm_start_tag = no_raw_tag;  ///< the <osm> start tag as written, when unusual
     /// Character data between elements where it differs from JOSM's layout (blank lines,
     /// other indentation), referred to by TextIndex i as texts[i - 1].
     std::vector<std::string> texts;

@@ -14,8 +14,8 @@ namespace osmag::io {
 /// all (the other C0 controls, U+FFFE, U+FFFF). O(size of text).
 bool append_escaped_attribute(std::string& out, std::string_view text);
 
-/// Appends `text` escaped for character data: & < > and carriage return. Same checks
-/// and result as append_escaped_attribute.
+/// Appends `text` escaped for character data: & < and carriage return, and > where it
+/// ends "]]>". Same checks and result as append_escaped_attribute.
 bool append_escaped_text(std::string& out, std::string_view text);
 
 /// Whether `text` can be written as `<!--text-->`: valid UTF-8 of XML characters, no

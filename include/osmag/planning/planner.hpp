@@ -76,8 +76,8 @@ struct PlanResult {
     std::string message;                   ///< for people
     double length_m = 0.0;      ///< 3D length of `path` (vertical distance included)
     double unrefined_length_m = 0.0;  ///< length through the passages' crossing points
-    double cost = 0.0;          ///< in the cost model's unit
-    double time_s = 0.0;
+    double cost = 0.0;          ///< the search's cost (through the crossing points), model's unit
+    double time_s = 0.0;        ///< of the final (refined) path
     double climbed_m = 0.0;     ///< total vertical distance (up and down)
     std::vector<AreaIndex> areas;        ///< the leaf areas crossed, in order
     std::vector<PassageIndex> passages;  ///< the passages crossed, in order
@@ -138,6 +138,11 @@ public:
     /// Plans from `start` to `goal`. Thread-safe (calls are serialised).
     PlanResult plan(const PlacePoint& start, const PlacePoint& goal,
                     SearchMode mode = SearchMode::hierarchical) const;
+
+    /// The cost from the crossing point of passage `from` to that of `to` (the penalties of
+    /// every passage after `from` included), or nullopt when `to` cannot be reached.
+    std::optional<double> passage_to_passage(PassageIndex from, PassageIndex to,
+                                             SearchMode mode = SearchMode::hierarchical) const;
 
     /// Run-time closures (a closed door, an elevator out of service). Take effect at the
     /// next plan(); the hierarchy tables of the enclosing areas are bypassed until the

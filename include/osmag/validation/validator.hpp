@@ -14,7 +14,8 @@
 namespace osmag::validation {
 
 struct ValidationOptions {
-    /// Which checks run, as comma-free patterns applied in order: "hierarchy.*" enables,
+    /// Which checks run, as glob patterns applied in order (split_patterns() splits "a,b"):
+    /// "hierarchy.*" enables,
     /// "-graph.*" disables, "*" matches any run of characters. Empty, or a list starting
     /// with a "-" pattern, starts from all checks enabled; otherwise from none.
     std::vector<std::string> checks;
@@ -61,9 +62,11 @@ struct CheckInfo {
 /// Every code the validator can report, in documentation order.
 const std::vector<CheckInfo>& check_catalog();
 
-/// Runs the enabled checks on `graph`. Problems that reading and model building report
-/// (osm.*, reference.*, hierarchy.parent_cycle, hierarchy.self_parent, level.unparseable)
-/// are re-derived from the graph and its document here, since they are not given.
+/// Runs the enabled checks on `graph`. Problems that model building reports
+/// (reference.*, hierarchy.parent_cycle, hierarchy.self_parent, level.unparseable) and
+/// osm.missing_node / osm.bad_coordinate for the nodes of osmAG ways are re-derived from
+/// the graph and its document here, since they are not given (osm.duplicate_id and
+/// osm.way_too_short need the reader's diagnostics: use the overload below).
 /// Output sorted by source line, then code. Complexity: O(n log n + k) pair filtering
 /// with bounding boxes, plus O(na * nb) exact work per candidate pair.
 Diagnostics validate(const model::AreaGraph& graph, const ValidationOptions& options = {});

@@ -1,0 +1,323 @@
+// Suggested passages: one new passage way per chosen wall, its two nodes made vertices of
+// both area polygons. Edits are planned on the unchanged geometry first (edge indices of
+// the original rings), then applied to each way once, so insertions never interfere.
+#include "osmag/passages/suggest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "osmag/geometry/kernel.hpp"
+#include "osmag/geometry/polygon.hpp"
+#include "shape.hpp"
+
+namespace osmag::passages {
+namespace {
+
+using geometry::Ring;
+
+bool collinear(LocalPoint a, LocalPoint b, LocalPoint c) {
+    return CGAL::collinear(geometry::Point(a.x, a.y), geometry::Point(b.x, b.y), geometry::Point(c.x, c.y));
+}
+
+std::optional<std::size_t> vertex_at(const detail::AreaShape& shape, LocalPoint p) {
+    for (std::size_t k = 0; k < shape.ring.size(); ++k)
+        if (shape.ring[k] == p) return k;
+    return std::nullopt;
+}
+
+bool kind_matches(const std::string& kind, const model::Area& area, const io::Document& document) {
+    if (kind == "*" || kind == area.type_text) return true;
+    const std::string* indoor = document.ways[area.way].tag("indoor");
+    return indoor && *indoor == kind;
+}
+
+bool pair_matches(const std::vector<std::string>& between, const model::Area& a, const model::Area& b,
+                  const io::Document& document) {
+    if (between.empty()) return true;
+    const std::string& x = between[0];
+    const std::string& y = between.size() > 1 ? between[1] : std::string("*");
+    return (kind_matches(x, a, document) && kind_matches(y, b, document)) ||
+           (kind_matches(x, b, document) && kind_matches(y, a, document));
+}
+
+// The reference text the map already uses for `area`, checked to resolve back to it.
+std::string reference_to(const model::AreaGraph& graph, const model::Area& area) {
+    const auto resolves = [&](const std::string& text) {
+        return !text.empty() && graph.resolve(text, area.levels).target == area.index;
+    };
+    if (resolves(area.osmag_id)) return area.osmag_id;
+    const auto& stats = graph.reference_stats();
+    if (stats.name > stats.way_id && stats.name > stats.osmag_id && resolves(area.name)) return area.name;
+    return std::to_string(area.way_id);
+}
+
+// Parameter of p along [a, b] (0 at a, 1 at b), for ordering insertions on one edge.
+double parameter(LocalPoint a, LocalPoint b, LocalPoint p) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    return ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+}
+
+struct Insertion {
+    std::size_t edge;
+    double t;
+    io::ElementId node;
+    friend bool operator<(const Insertion& x, const Insertion& y) {
+        return std::tie(x.edge, x.t, x.node) < std::tie(y.edge, y.t, y.node);
+    }
+};
+
+// A point a passage end or an opening needs on both boundaries, with its node.
+struct Required {
+    LocalPoint point;     ///< where the node is (after WGS84 rounding for new ones)
+    LocalPoint ideal;     ///< where it was meant to be (on the segment's line)
+    io::ElementId node;
+};
+
+// The edge of `shape` to insert `r` into: the one containing it exactly, or, for a new
+// node that rounding moved off the line, the edge along the segment's line whose span
+// holds the point it was meant to be at.
+std::optional<std::size_t> edge_for(const detail::AreaShape& shape, const Required& r, LocalPoint from, LocalPoint to) {
+    const std::size_t n = shape.ring.size();
+    for (std::size_t j = 0; j < n; ++j) {
+        const LocalPoint a = shape.ring[j], b = shape.ring[(j + 1) % n];
+        if (r.point == r.ideal) {
+            if (geometry::on_segment(a, b, r.point) && r.point != a && r.point != b) return j;
+            continue;
+        }
+        if (!collinear(from, to, a) || !collinear(from, to, b)) continue;
+        const double t = parameter(a, b, r.ideal);
+        if (t > 0.0 && t < 1.0) return j;
+    }
+    return std::nullopt;
+}
+
+// True when an edge of the polyline `points` (closed: also last → first) runs along a
+// stretch of positive length of [from, to]. Exact.
+bool runs_along_segment(const std::vector<LocalPoint>& points, bool closed, LocalPoint from, LocalPoint to) {
+    const std::size_t n = points.size();
+    const bool use_x = from.x != to.x;
+    const auto key = [use_x](LocalPoint p) { return use_x ? p.x : p.y; };
+    const double lo = std::min(key(from), key(to)), hi = std::max(key(from), key(to));
+    for (std::size_t j = 0; j + (closed ? 0 : 1) < n; ++j) {
+        const LocalPoint a = points[j], b = points[(j + 1) % n];
+        if (a == b || !collinear(from, to, a) || !collinear(from, to, b)) continue;
+        if (std::max(lo, std::min(key(a), key(b))) < std::min(hi, std::max(key(a), key(b)))) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::string>> parse_between(const std::string& text) {
+    std::vector<std::string> kinds;
+    std::string current;
+    for (const char c : text + ",") {
+        if (c != ',') {
+            current += c;
+            continue;
+        }
+        const auto begin = current.find_first_not_of(" \t"), end = current.find_last_not_of(" \t");
+        if (begin == std::string::npos) return std::nullopt;
+        kinds.push_back(current.substr(begin, end - begin + 1));
+        current.clear();
+    }
+    if (kinds.empty() || kinds.size() > 2) return std::nullopt;
+    if (kinds.size() == 1) kinds.push_back("*");
+    return kinds;
+}
+
+SuggestReport suggest_passages(io::Document& document, const model::AreaGraph& graph,
+                               const SharedBoundaries& analysis, const SuggestOptions& options) {
+    SuggestReport report;
+    std::map<AreaIndex, detail::AreaShape> shapes;
+    const auto shape_of = [&](AreaIndex index) -> const detail::AreaShape& {
+        auto it = shapes.find(index);
+        if (it == shapes.end()) it = shapes.emplace(index, detail::make_shape(graph, index)).first;
+        return it->second;
+    };
+    // The way must still be the one the graph was built from, closed, its nodes in place.
+    const auto editable = [&](AreaIndex index) {
+        const auto& area = graph.area(index);
+        const auto& shape = shape_of(index);
+        if (!area.closed || !shape.usable || area.way >= document.ways.size()) return false;
+        const auto& way = document.ways[area.way];
+        if (way.id != area.way_id) return false;
+        for (std::size_t k = 0; k < shape.nodes.size(); ++k)
+            if (shape.positions[k] + 1 >= way.nodes.size() || way.nodes[shape.positions[k]] != shape.nodes[k])
+                return false;
+        return true;
+    };
+
+    std::map<std::size_t, std::vector<Insertion>> insertions;  // by way index
+    std::vector<io::Node> new_nodes;
+    std::vector<io::Way> new_ways;
+
+    for (const auto& pair : analysis.pairs) {
+        const auto& a = graph.area(pair.first);
+        const auto& b = graph.area(pair.second);
+        for (const auto& run : pair.runs) {
+            if (!run.is_wall()) continue;
+            // One passage per wall, on its longest straight segment.
+            std::size_t longest = run.first_segment;
+            for (std::size_t k = run.first_segment; k < run.first_segment + run.segment_count; ++k)
+                if (pair.segments[k].length > pair.segments[longest].length) longest = k;
+            const SharedSegment& segment = pair.segments[longest];
+            if (!pair_matches(options.between, a, b, document)) {
+                ++report.skipped_filter;
+                continue;
+            }
+            if (segment.length < options.min_width) {
+                ++report.skipped_short;
+                continue;
+            }
+            if (!editable(pair.first) || !editable(pair.second)) continue;
+            const auto& shape_a = shape_of(pair.first);
+            const auto& shape_b = shape_of(pair.second);
+            const auto existing = [&](LocalPoint p) -> std::optional<io::ElementId> {
+                if (const auto k = vertex_at(shape_a, p)) return shape_a.nodes[*k];
+                if (const auto k = vertex_at(shape_b, p)) return shape_b.nodes[*k];
+                return std::nullopt;
+            };
+
+            // With an opening, every area whose boundary runs along this wall (the two
+            // neighbours, and e.g. an outline or another level drawn on the same nodes) gets
+            // every vertex any of them has on it, and the new nodes: the slightly rounded
+            // opening nodes then leave them all with identical edges along the wall.
+            std::vector<AreaIndex> involved{pair.first, pair.second};
+            bool opening = options.door_width && *options.door_width > 0.0 && *options.door_width < segment.length;
+            if (opening) {
+                const geometry::Box box{std::min(segment.from.x, segment.to.x), std::min(segment.from.y, segment.to.y),
+                                        std::max(segment.from.x, segment.to.x), std::max(segment.from.y, segment.to.y)};
+                for (const auto& other : graph.areas()) {
+                    if (other.index == pair.first || other.index == pair.second) continue;
+                    const auto& shape = shape_of(other.index);
+                    if (!shape.usable || !shape.box.intersects(box)) continue;
+                    if (!runs_along_segment(shape.ring, true, segment.from, segment.to)) continue;
+                    involved.push_back(other.index);
+                    if (!editable(other.index)) opening = false;
+                }
+                // A declared passage along the wall (of another pair: a vertical link, a
+                // door to a parent) would no longer lie on the kinked edges: keep it exact.
+                for (const auto& passage : graph.passages())
+                    if (opening && runs_along_segment(passage.points, false, segment.from, segment.to)) opening = false;
+                if (!opening) {
+                    involved.resize(2);
+                    ++report.openings_widened;
+                }
+            }
+            Required end_from{segment.from, segment.from, 0}, end_to{segment.to, segment.to, 0};
+            {
+                const auto f = existing(segment.from), t = existing(segment.to);
+                if (!f || !t) continue;  // unreachable: shared stretches end at input vertices
+                end_from.node = *f;
+                end_to.node = *t;
+            }
+            std::vector<Required> required;  // along the segment
+            Required first = end_from, second = end_to;
+            if (opening) {
+                for (const AreaIndex index : involved) {
+                    const auto& shape = shape_of(index);
+                    for (std::size_t k = 0; k < shape.ring.size(); ++k)
+                        if (geometry::on_segment(segment.from, segment.to, shape.ring[k]))
+                            required.push_back({shape.ring[k], shape.ring[k], shape.nodes[k]});
+                }
+                const double t = (segment.length - *options.door_width) / (2.0 * segment.length);
+                const geometry::ExactPoint f(segment.from.x, segment.from.y), g(segment.to.x, segment.to.y);
+                for (const double s : {t, 1.0 - t}) {
+                    const geometry::ExactPoint m = f + (g - f) * s;
+                    const LocalPoint ideal{CGAL::to_double(m.x()), CGAL::to_double(m.y())};
+                    const auto geo = graph.frame().to_geo(ideal);
+                    const LocalPoint placed = graph.frame().to_local(geo.lat, geo.lon);
+                    Required r{placed, ideal, 0};
+                    if (const auto id = existing(placed)) {
+                        r.node = *id;
+                        r.ideal = placed;
+                    } else {
+                        io::Node node;
+                        node.id = document.fresh_id();
+                        node.lat = geo.lat;
+                        node.lon = geo.lon;
+                        new_nodes.push_back(node);
+                        r.node = node.id;
+                        ++report.nodes_created;
+                    }
+                    required.push_back(r);
+                    (s == t ? first : second) = r;
+                }
+            } else {
+                required = {end_from, end_to};
+            }
+
+            for (const AreaIndex index : involved) {
+                const auto& shape = shape_of(index);
+                auto& planned = insertions[graph.area(index).way];
+                for (const auto& r : required) {
+                    if (vertex_at(shape, r.point)) continue;
+                    const auto edge = edge_for(shape, r, segment.from, segment.to);
+                    if (!edge) continue;
+                    const LocalPoint p = shape.ring[*edge], q = shape.ring[(*edge + 1) % shape.ring.size()];
+                    planned.push_back({*edge, parameter(p, q, r.ideal), r.node});
+                }
+            }
+
+            io::Way way;
+            way.id = document.fresh_id();
+            way.nodes = {first.node, second.node};
+            way.set_tag("osmAG:type", "passage");
+            way.set_tag("osmAG:from", reference_to(graph, a));
+            way.set_tag("osmAG:to", reference_to(graph, b));
+            way.set_tag("level", pair.levels.str());
+            way.set_tag("osmAG:suggested", "yes");
+            new_ways.push_back(way);
+
+            SuggestedPassage suggested;
+            suggested.way_id = way.id;
+            suggested.first = pair.first;
+            suggested.second = pair.second;
+            suggested.nodes = way.nodes;
+            suggested.from = first.point;
+            suggested.to = second.point;
+            suggested.width = std::hypot(second.point.x - first.point.x, second.point.y - first.point.y);
+            suggested.level = pair.levels.str();
+            report.passages.push_back(suggested);
+        }
+    }
+
+    for (auto& [way_index, planned] : insertions) {
+        if (planned.empty()) continue;
+        std::sort(planned.begin(), planned.end());
+        planned.erase(std::unique(planned.begin(), planned.end(),
+                                  [](const Insertion& x, const Insertion& y) {
+                                      return x.edge == y.edge && x.node == y.node;
+                                  }),
+                      planned.end());
+        const auto index = graph.find_area_by_way(document.ways[way_index].id);
+        const auto& shape = shape_of(*index);
+        auto& way = document.ways[way_index];
+        const std::size_t n = shape.ring.size();
+        // Edge j ends at vertex j + 1 (the closing node for the last edge): insert before it.
+        std::map<std::size_t, std::vector<io::ElementId>> before;
+        for (const auto& insertion : planned) {
+            const std::size_t position =
+                insertion.edge + 1 < n ? shape.positions[insertion.edge + 1] : way.nodes.size() - 1;
+            before[position].push_back(insertion.node);
+        }
+        std::vector<io::ElementId> nodes;
+        nodes.reserve(way.nodes.size() + planned.size());
+        for (std::size_t k = 0; k < way.nodes.size(); ++k) {
+            if (const auto it = before.find(k); it != before.end())
+                nodes.insert(nodes.end(), it->second.begin(), it->second.end());
+            nodes.push_back(way.nodes[k]);
+        }
+        report.nodes_inserted += nodes.size() - way.nodes.size();
+        way.nodes = std::move(nodes);
+    }
+    for (auto& node : new_nodes) document.add_node(std::move(node));
+    for (auto& way : new_ways) document.add_way(std::move(way));
+    document.reindex();
+    return report;
+}
+
+}  // namespace osmag::passages

@@ -1,0 +1,27 @@
+// The project's own example maps (data/*.osm) validate without errors.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "helpers.hpp"
+#include "support/support.hpp"
+
+TEST_CASE("example maps in data/ have no validation errors", "[validation][examples]") {
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::path(osmag::test::data_file("")).parent_path();
+    std::size_t maps = 0;
+    if (fs::is_directory(folder)) {
+        for (const auto& entry : fs::directory_iterator(folder)) {
+            if (entry.path().extension() != ".osm") continue;
+            ++maps;
+            INFO("map " << entry.path().string());
+            const auto v = osmag::test::validate_file(entry.path().string());
+            std::string errors;
+            for (const auto& d : v->diagnostics)
+                if (d.severity == osmag::Severity::error) errors += d.code + ": " + d.message + "\n";
+            CHECK(errors == "");
+        }
+    }
+    if (maps == 0) WARN("no example maps in " << folder.string() << " yet");
+    SUCCEED("checked " << maps << " example maps");
+}

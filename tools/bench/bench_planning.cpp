@@ -1,0 +1,184 @@
+// planning benchmarks. On the real map: precompute (traversal costs + passage graph +
+// hierarchy) and point-to-point queries (the 22 reference queries and 1,000 random point
+// pairs; median and p99 reported as counters). On a generated map named by the environment
+// variable OSMAG_BENCH_GRID (e.g. `osmag-generate grid --buildings 10 --floors 10 --rooms 500
+// -o grid.osm`, ~100,000 areas): load + precompute, and hierarchical vs flat queries.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "osmag/io/reader.hpp"
+#include "osmag/model/area_graph.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/profile.hpp"
+
+namespace {
+
+using osmag::planning::PlacePoint;
+
+struct LoadedMap {
+    osmag::io::Document document;
+    osmag::Diagnostics diagnostics;
+    osmag::model::AreaGraph graph;
+};
+
+std::unique_ptr<LoadedMap> load(const std::string& path) {
+    auto read = osmag::io::read_file(path);
+    auto map = std::unique_ptr<LoadedMap>(new LoadedMap{std::move(read.document), std::move(read.diagnostics), {}});
+    map->graph = osmag::model::AreaGraph::build(map->document, map->diagnostics);
+    return map;
+}
+
+std::string real_map_path() { return std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm"; }
+
+std::shared_ptr<const osmag::planning::CostModel> pedestrian() {
+    return osmag::planning::make_cost_model(*osmag::planning::builtin_profile("pedestrian"));
+}
+
+/// Random points inside free-space leaves (a vertex pulled towards another one), kept when
+/// the planner locates them.
+std::vector<PlacePoint> random_points(const osmag::planning::Planner& planner, std::size_t count, unsigned seed) {
+    const auto& graph = planner.graph();
+    std::mt19937 random(seed);
+    std::vector<PlacePoint> points;
+    std::size_t attempts = 0;
+    while (points.size() < count && attempts++ < count * 100) {
+        const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
+        if (area.polygon.size() < 3 || area.levels.empty()) continue;
+        const auto a = area.polygon[random() % area.polygon.size()];
+        const auto b = area.polygon[random() % area.polygon.size()];
+        const double t = std::uniform_real_distribution<double>(0.05, 0.5)(random);
+        const PlacePoint p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), area.levels.lowest()};
+        if (planner.locate(p).found) points.push_back(p);
+    }
+    return points;
+}
+
+std::vector<std::pair<PlacePoint, PlacePoint>> reference_queries(const osmag::model::AreaGraph& graph) {
+    std::vector<std::pair<PlacePoint, PlacePoint>> queries;
+    std::ifstream in(std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.queries.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream s(line);
+        std::string item;
+        while (std::getline(s, item, ',')) f.push_back(item);
+        if (f.size() < 7) continue;
+        const auto a = graph.frame().to_local(std::stod(f[1]), std::stod(f[2]));
+        const auto b = graph.frame().to_local(std::stod(f[4]), std::stod(f[5]));
+        queries.push_back({{a.x, a.y, std::stod(f[3])}, {b.x, b.y, std::stod(f[6])}});
+    }
+    return queries;
+}
+
+/// Times every query once per iteration; reports median and p99 in microseconds.
+void time_queries(benchmark::State& state, const osmag::planning::Planner& planner,
+                  const std::vector<std::pair<PlacePoint, PlacePoint>>& queries, osmag::planning::SearchMode mode) {
+    std::vector<double> micros;
+    std::size_t found = 0;
+    for (auto _ : state) {
+        for (const auto& [s, g] : queries) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const auto r = planner.plan(s, g, mode);
+            micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+            found += r.found;
+            benchmark::DoNotOptimize(r.cost);
+        }
+    }
+    if (micros.empty()) return;
+    std::sort(micros.begin(), micros.end());
+    state.counters["median_us"] = micros[micros.size() / 2];
+    state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
+    state.counters["found_share"] = static_cast<double>(found) / static_cast<double>(micros.size());
+    state.counters["queries"] = static_cast<double>(queries.size());
+}
+
+/// Planner construction on the real map: traversal costs, passage graph, hierarchy.
+void BM_PlannerPrecomputeRealMap(benchmark::State& state) {
+    if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");
+    const auto map = load(real_map_path());
+    double graph_ms = 0, hierarchy_ms = 0, costs_ms = 0;
+    for (auto _ : state) {
+        osmag::planning::Planner planner(map->graph, pedestrian());
+        graph_ms = planner.stats().graph_ms;
+        hierarchy_ms = planner.stats().hierarchy_ms;
+        costs_ms = planner.stats().costs_ms;
+        benchmark::DoNotOptimize(planner.stats().edges);
+    }
+    state.counters["costs_ms"] = costs_ms;
+    state.counters["graph_ms"] = graph_ms;
+    state.counters["hierarchy_ms"] = hierarchy_ms;
+}
+BENCHMARK(BM_PlannerPrecomputeRealMap)->Unit(benchmark::kMillisecond);
+
+/// The 22 reference queries and 1,000 random point pairs, with refinement (the default).
+void BM_PlanRealMap(benchmark::State& state) {
+    if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");
+    const auto map = load(real_map_path());
+    osmag::planning::PlannerOptions options;
+    options.refine = state.range(0) != 0;
+    osmag::planning::Planner planner(map->graph, pedestrian(), options);
+    auto queries = reference_queries(map->graph);
+    const auto points = random_points(planner, 2000, 11);
+    for (std::size_t k = 0; k + 1 < points.size(); k += 2) queries.push_back({points[k], points[k + 1]});
+    time_queries(state, planner, queries, osmag::planning::SearchMode::hierarchical);
+}
+BENCHMARK(BM_PlanRealMap)->Arg(1)->Arg(0)->ArgName("refine")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// Passage to passage on the real map (the search alone, no point location or joining).
+void BM_PassageToPassageRealMap(benchmark::State& state) {
+    if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");
+    const auto map = load(real_map_path());
+    osmag::planning::Planner planner(map->graph, pedestrian());
+    const auto n = static_cast<osmag::model::PassageIndex>(map->graph.passages().size());
+    std::mt19937 random(3);
+    for (auto _ : state) {
+        const auto a = static_cast<osmag::model::PassageIndex>(random() % n);
+        const auto b = static_cast<osmag::model::PassageIndex>(random() % n);
+        benchmark::DoNotOptimize(planner.passage_to_passage(a, b));
+    }
+}
+BENCHMARK(BM_PassageToPassageRealMap)->Unit(benchmark::kMicrosecond);
+
+std::size_t peak_rss_kib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stoul(line.substr(6));
+    return 0;
+}
+
+/// Load + precompute on the generated map of $OSMAG_BENCH_GRID, then hierarchical and flat
+/// queries between random points (mode: 0 hierarchical, 1 flat).
+void BM_PlanGeneratedGrid(benchmark::State& state) {
+    const char* path = std::getenv("OSMAG_BENCH_GRID");
+    if (!path || !std::filesystem::exists(path))
+        return state.SkipWithError("set OSMAG_BENCH_GRID to a map from osmag-generate grid");
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto map = load(path);
+    osmag::planning::PlannerOptions options;
+    options.refine = false;
+    osmag::planning::Planner planner(map->graph, pedestrian(), options);
+    const double precompute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto points = random_points(planner, 200, 5);
+    std::vector<std::pair<PlacePoint, PlacePoint>> queries;
+    for (std::size_t k = 0; k + 1 < points.size(); k += 2) queries.push_back({points[k], points[k + 1]});
+    time_queries(state, planner, queries,
+                 state.range(0) == 0 ? osmag::planning::SearchMode::hierarchical : osmag::planning::SearchMode::flat);
+    state.counters["areas"] = static_cast<double>(map->graph.areas().size());
+    state.counters["load_precompute_s"] = precompute_s;
+    state.counters["peak_rss_mib"] = static_cast<double>(peak_rss_kib()) / 1024.0;
+}
+BENCHMARK(BM_PlanGeneratedGrid)->Arg(0)->Arg(1)->ArgName("flat")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
