@@ -39,14 +39,10 @@ static model::GeoPoint parse_origin(const std::string& text) {
     }
 }
 
-std::unique_ptr<LoadedMap> load_map(const MapOptions& options) {
+std::unique_ptr<model::Map> load_map(const MapOptions& options) {
     model::BuildOptions build;
     if (!options.origin.empty()) build.origin = parse_origin(options.origin);
-    auto read = io::read_file(options.path);
-    auto map = std::unique_ptr<LoadedMap>(new LoadedMap{options.path, std::move(read.document),
-                                                        std::move(read.diagnostics), {}});
-    map->graph = model::AreaGraph::build(map->document, map->diagnostics, build);
-    return map;
+    return model::Map::load(options.path, build);
 }
 
 void add_output_options(CLI::App& app, OutputOptions& options) {

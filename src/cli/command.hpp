@@ -14,6 +14,7 @@
 #include "osmag/core/diagnostic.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
+#include "osmag/model/map.hpp"
 
 namespace osmag::cli {
 
@@ -36,14 +37,6 @@ struct Registrar {
     Registrar(std::string name, std::string description, int order, CommandSetup setup);
 };
 
-/// A read document with its model. Not movable: the graph points into the document.
-struct LoadedMap {
-    std::string path;
-    io::Document document;
-    Diagnostics diagnostics;  ///< from reading and from building the model
-    model::AreaGraph graph;
-};
-
 /// Options every map-reading subcommand shares.
 struct MapOptions {
     std::string path;
@@ -55,7 +48,7 @@ void add_map_options(CLI::App& app, MapOptions& options);
 
 /// Reads and builds. Throws io::ReadError (the caller reports it and exits 2) and
 /// CLI::ValidationError for a malformed --origin.
-std::unique_ptr<LoadedMap> load_map(const MapOptions& options);
+std::unique_ptr<model::Map> load_map(const MapOptions& options);
 
 /// Where results go: stdout, or a file written atomically (replaced only with overwrite).
 struct OutputOptions {

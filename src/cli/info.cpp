@@ -29,7 +29,7 @@ struct Summary {
     bool has_bbox = false;
 };
 
-Summary summarise(const LoadedMap& map) {
+Summary summarise(const model::Map& map) {
     const auto& doc = map.document;
     const auto& graph = map.graph;
     Summary s;
@@ -64,7 +64,7 @@ std::string levels_text(const std::vector<double>& levels) {
     return text.empty() ? "(none)" : text;
 }
 
-nlohmann::json to_json(const LoadedMap& map, const Summary& s) {
+nlohmann::json to_json(const model::Map& map, const Summary& s) {
     const auto& graph = map.graph;
     const auto& refs = graph.reference_stats();
     nlohmann::json j;
@@ -93,7 +93,7 @@ nlohmann::json to_json(const LoadedMap& map, const Summary& s) {
     return j;
 }
 
-std::string to_text(const LoadedMap& map, const Summary& s) {
+std::string to_text(const model::Map& map, const Summary& s) {
     const auto& graph = map.graph;
     const auto& refs = graph.reference_stats();
     std::ostringstream o;

@@ -83,7 +83,7 @@ nlohmann::json summary_json(const passages::SharedBoundaries& result) {
             {"passages_not_checked", result.placements_with(PassagePlacement::Status::not_checked)}};
 }
 
-nlohmann::json report_json(const LoadedMap& map, const passages::SharedBoundaries& result) {
+nlohmann::json report_json(const model::Map& map, const passages::SharedBoundaries& result) {
     const auto& graph = map.graph;
     nlohmann::json pairs = nlohmann::json::array();
     for (const auto& pair : result.pairs) {
@@ -143,7 +143,7 @@ nlohmann::json report_json(const LoadedMap& map, const passages::SharedBoundarie
             {"diagnostics", diagnostics["diagnostics"]}};
 }
 
-std::string report_text(const LoadedMap& map, const passages::SharedBoundaries& result) {
+std::string report_text(const model::Map& map, const passages::SharedBoundaries& result) {
     const auto& graph = map.graph;
     std::ostringstream out;
     double total = 0.0;

@@ -164,7 +164,7 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     return fields;
 }
 
-int run_queries(const PlanOptions& options, const LoadedMap& map, const planning::Planner& planner,
+int run_queries(const PlanOptions& options, const model::Map& map, const planning::Planner& planner,
                 planning::SearchMode mode) {
     std::ifstream in(options.queries);
     if (!in) {

@@ -40,7 +40,7 @@ std::string element_with_name(const model::AreaGraph& graph, const std::string& 
     return element;
 }
 
-std::string format_text(const LoadedMap& map, const Diagnostics& diagnostics) {
+std::string format_text(const model::Map& map, const Diagnostics& diagnostics) {
     std::ostringstream out;
     for (const auto& d : diagnostics) {
         Diagnostic plain = d;

@@ -423,7 +423,8 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
     std::vector<std::optional<geometry::PolygonPath>> paths(n);
     const Site from = Site::point(point);
     for (std::size_t k = 0; k < result.planners.size(); ++k) {
-        if (result.planners[k].locate(from) == PointLocation::outside) continue;
+        // With one planner, shortest_paths itself answers "outside" with no paths.
+        if (result.planners.size() > 1 && result.planners[k].locate(from) == PointLocation::outside) continue;
         std::vector<std::size_t> members;
         std::vector<Site> targets;
         for (std::size_t i = 0; i < n; ++i) {

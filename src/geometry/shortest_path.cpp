@@ -3,9 +3,13 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <queue>
 #include <utility>
 
@@ -56,7 +60,14 @@ Interval interval(const XP& p, int axis) {
 /// points: when those (exact, Epick) agree in sign, so does the sum. Otherwise an interval
 /// filter, then the exact kernel.
 Orientation orient(const XP& p, const XP& q, const XP& r) {
-    if (p.plain() && q.plain() && r.plain()) return CGAL::orientation(p.a, q.a, r.a);
+    if (p.plain() && q.plain() && r.plain()) {
+        // Coincident points, or three on one axis-parallel line, are collinear: decided here,
+        // as the floating-point filter cannot certify a zero determinant.
+        if (p.a == q.a || q.a == r.a || p.a == r.a) return CGAL::COLLINEAR;
+        if ((p.a.x() == q.a.x() && q.a.x() == r.a.x()) || (p.a.y() == q.a.y() && q.a.y() == r.a.y()))
+            return CGAL::COLLINEAR;
+        return CGAL::orientation(p.a, q.a, r.a);
+    }
     const Point* ps[2] = {&p.a, &p.b};
     const Point* qs[2] = {&q.a, &q.b};
     const Point* rs[2] = {&r.a, &r.b};
@@ -133,7 +144,15 @@ bool equal(const XP& p, const XP& q) {
 
 /// q lies between p and r (endpoints included). Precondition: the three are collinear.
 bool ordered(const XP& p, const XP& q, const XP& r) {
-    if (p.plain() && q.plain() && r.plain()) return CGAL::collinear_are_ordered_along_line(p.a, q.a, r.a);
+    if (p.plain() && q.plain() && r.plain()) {
+        // Comparisons of doubles are exact: along x unless p and q share it, then along y.
+        const Point &a = p.a, &b = q.a, &c = r.a;
+        if (a.x() < b.x()) return !(c.x() < b.x());
+        if (b.x() < a.x()) return !(b.x() < c.x());
+        if (a.y() < b.y()) return !(c.y() < b.y());
+        if (b.y() < a.y()) return !(b.y() < c.y());
+        return true;
+    }
     for (int axis = 0; axis < 2; ++axis) {
         const auto pr = compare(p, r, axis);
         if (pr == CGAL::EQUAL) continue;
@@ -194,6 +213,73 @@ struct PolygonShortestPaths::Impl {
     std::vector<std::vector<std::size_t>> group_members;
     bool valid = false;
     bool simple = false;
+
+    // A uniform grid of the edges, so that visibility and location tests only look at the
+    // edges near the segment or ray. Cells are squares whose side is a power of two: x / side
+    // is then exact, so the cell of a double coordinate is exact and monotonic in it. Each
+    // edge is listed in every cell its bounding box meets, so an edge touching a point lies
+    // in that point's cell: a search over a set of cells that covers a segment sees every
+    // edge that touches it. Only which edges are tested changes; every decision is still
+    // the exact predicate on the edge.
+    struct CellRange {
+        int x0, x1, y0, y1;
+    };
+    double cell = 1.0, inv_cell = 1.0;
+    double base_x = 0.0, base_y = 0.0;  // integer cell index of the grid's corner
+    int nx = 1, ny = 1;
+    bool narrowing = false;             // cells far above the rounding error of coordinates
+    std::vector<std::uint32_t> cell_start;  // nx·ny + 1 offsets into cell_edges
+    std::vector<std::uint32_t> cell_edges;
+    std::vector<CellRange> edge_cells;
+
+    int cell_index(double v, double base, int count) const noexcept {
+        const double c = std::floor(v * inv_cell) - base;
+        if (!(c > 0)) return 0;
+        if (c >= count - 1) return count - 1;
+        return static_cast<int>(c);
+    }
+    int cell_x(double x) const noexcept { return cell_index(x, base_x, nx); }
+    int cell_y(double y) const noexcept { return cell_index(y, base_y, ny); }
+    void build_grid();
+
+    // Calls f(edge) once for each edge listed in the cells covering the segment pq (inside
+    // `box`, the exact box of pq): a superset of the edges that touch pq. Row by row, the
+    // covered columns are those of the segment's part in the row widened by one cell in y,
+    // then by one cell in x: far more than the rounding of the doubles involved (checked by
+    // `narrowing`), so no touched cell is missed. An edge is reported in the first covered
+    // cell of its box (first row, then first column). Stops when f returns false.
+    template <class F>
+    bool each_edge_near(const LocalPoint& p, const LocalPoint& q, const Box& box, F&& f) const {
+        const int row0 = cell_y(box.ymin), row1 = cell_y(box.ymax);
+        const int col0 = cell_x(box.xmin), col1 = cell_x(box.xmax);
+        const double dx = q.x - p.x, dy = q.y - p.y;
+        const bool narrow = narrowing && row1 > row0 + 1 && col1 > col0 + 1 && dy != 0.0;
+        int prev_lo = 0, prev_hi = -1;
+        for (int r = row0; r <= row1; ++r) {
+            int lo = col0, hi = col1;
+            if (narrow) {
+                const double y_lo = (base_y + r - 1) * cell, y_hi = (base_y + r + 2) * cell;
+                const double t0 = std::clamp((y_lo - p.y) / dy, 0.0, 1.0);
+                const double t1 = std::clamp((y_hi - p.y) / dy, 0.0, 1.0);
+                const double x0 = p.x + t0 * dx, x1 = p.x + t1 * dx;
+                lo = std::max(col0, cell_x(std::min(x0, x1) - cell));
+                hi = std::min(col1, cell_x(std::max(x0, x1) + cell));
+            }
+            for (int c = lo; c <= hi; ++c) {
+                const std::size_t k = static_cast<std::size_t>(r) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(c);
+                for (std::uint32_t at = cell_start[k]; at < cell_start[k + 1]; ++at) {
+                    const std::uint32_t e = cell_edges[at];
+                    const CellRange& er = edge_cells[e];
+                    if (c != std::max(er.x0, lo)) continue;  // reported in an earlier cell of this row
+                    if (r > std::max(er.y0, row0) && prev_lo <= er.x1 && er.x0 <= prev_hi) continue;  // earlier row
+                    if (!f(static_cast<std::size_t>(e))) return false;
+                }
+            }
+            prev_lo = lo;
+            prev_hi = hi;
+        }
+        return true;
+    }
 
     // Graph nodes: one vertex per location that a shortest path may bend at.
     std::vector<std::size_t> nodes;    // vertex index of each node
@@ -269,19 +355,27 @@ struct PolygonShortestPaths::Impl {
         if (!valid) return PointLocation::outside;
         const Box bx = box_of(x);
         bool inside = false;
-        for (std::size_t i = 0; i < size(); ++i) {
+        bool boundary = false;
+        // The ray from x towards +x: the edges in the cells of x's rows from x's column on
+        // (edges wholly left of x neither touch x nor cross the ray to its right).
+        const Box ray{bx.xmin, std::numeric_limits<double>::max(), bx.ymin, bx.ymax};
+        each_edge_near(x.approx, x.approx, ray, [&](std::size_t i) {
             const XP& a = R[i];
             const XP& b = R[next(i)];
-            if (edge_boxes[i].overlaps(bx) && orient(a, b, x) == CGAL::COLLINEAR && ordered(a, x, b))
-                return PointLocation::on_boundary;
-            if (edge_boxes[i].ymax < bx.ymin || edge_boxes[i].ymin > bx.ymax) continue;  // cannot straddle
+            if (edge_boxes[i].overlaps(bx) && orient(a, b, x) == CGAL::COLLINEAR && ordered(a, x, b)) {
+                boundary = true;
+                return false;
+            }
+            if (edge_boxes[i].ymax < bx.ymin || edge_boxes[i].ymin > bx.ymax) return true;  // cannot straddle
             const bool a_above = compare_y(a, x) == CGAL::LARGER;
             const bool b_above = compare_y(b, x) == CGAL::LARGER;
-            if (a_above == b_above) continue;
+            if (a_above == b_above) return true;
             // The edge crosses the horizontal line through x: count it when to the right.
             const auto o = orient(a, b, x);
             if (b_above ? o == CGAL::LEFT_TURN : o == CGAL::RIGHT_TURN) inside = !inside;
-        }
+            return true;
+        });
+        if (boundary) return PointLocation::on_boundary;
         return inside ? PointLocation::inside : PointLocation::outside;
     }
 
@@ -296,13 +390,14 @@ struct PolygonShortestPaths::Impl {
         std::size_t contacts = 0;
         std::size_t p_edges[4], q_edges[4];
         std::size_t np = 0, nq = 0;
-        for (std::size_t i = 0; i < size(); ++i) {
-            if (!edge_boxes[i].overlaps(bpq)) continue;
+        // Each edge is seen once; the decision does not depend on the order.
+        const bool clear = each_edge_near(p.approx, q.approx, bpq, [&](std::size_t i) {
+            if (!edge_boxes[i].overlaps(bpq)) return true;
             const XP& a = R[i];
             const XP& b = R[next(i)];
             const auto oa = orient(p, q, a);
             const auto ob = orient(p, q, b);
-            if (oa == ob && oa != CGAL::COLLINEAR) continue;  // edge strictly on one side
+            if (oa == ob && oa != CGAL::COLLINEAR) return true;  // edge strictly on one side
             const auto op = orient(a, b, p);
             const auto oq = orient(a, b, q);
             if (oa != CGAL::COLLINEAR && ob != CGAL::COLLINEAR && op != CGAL::COLLINEAR &&
@@ -321,7 +416,9 @@ struct PolygonShortestPaths::Impl {
                 if (nq == 4) return false;
                 q_edges[nq++] = i;
             }
-        }
+            return true;
+        });
+        if (!clear) return false;
         const auto free_from_edges = [&](const std::size_t* edges, std::size_t count, const XP& t) {
             for (std::size_t k = 0; k < count; ++k)
                 if (orient(R[edges[k]], R[next(edges[k])], t) != CGAL::RIGHT_TURN) return true;
@@ -354,21 +451,70 @@ struct PolygonShortestPaths::Impl {
         std::vector<Attachment> attachments;
     };
 
-    Query prepare(const Site& site) const {
+    // `beyond`: nodes farther than this (in the rounded length of the attachment) are not
+    // attached; a path through them is at least that long.
+    Query prepare(const Site& site, double beyond = infinity) const {
+        const XP point = make_point(site);
+        return prepare(point, locate(point), beyond);
+    }
+    Query prepare(const XP& point, PointLocation location, double beyond = infinity) const {
         Query q;
-        q.point = make_point(site);
-        q.location = locate(q.point);
+        q.point = point;
+        q.location = location;
         if (q.location == PointLocation::outside) return q;
+        const bool bounded = beyond < infinity;
+        // hypot is within one ulp: a squared length this far above beyond² is surely longer.
+        const double far = beyond * beyond * (1 + 1e-6);
         for (std::size_t k = 0; k < nodes.size(); ++k) {
             const std::size_t v = nodes[k];
             if (equal(R[v], q.point)) {
                 q.attachments.push_back({k, 0.0});
                 continue;
             }
-            if (tangent_at(q.point, v) && visible(q.point, R[v]))
+            if (bounded) {
+                const double dx = q.point.approx.x - ring[v].x, dy = q.point.approx.y - ring[v].y;
+                if (dx * dx + dy * dy > far) continue;
+                const double length = distance(q.point.approx, ring[v]);
+                if (length > beyond) continue;
+                if (tangent_at(q.point, v) && visible(q.point, R[v])) q.attachments.push_back({k, length});
+            } else if (tangent_at(q.point, v) && visible(q.point, R[v])) {
                 q.attachments.push_back({k, distance(q.point.approx, ring[v])});
+            }
         }
         return q;
+    }
+
+    // Targets of one-to-many queries (passage crossing points, asked again and again) keep
+    // their attachments: the same Site always gets the same Query.
+    using SiteKey = std::array<std::uint64_t, 5>;
+    static SiteKey key_of(const Site& site) {
+        const double values[5] = {site.a.x, site.a.y, site.b.x, site.b.y, site.t};
+        SiteKey key;
+        for (int i = 0; i < 5; ++i) std::memcpy(&key[i], &values[i], sizeof(double));
+        return key;
+    }
+    static constexpr std::size_t target_cache_limit = 1024;
+    mutable std::mutex target_mutex;
+    mutable std::map<SiteKey, Query> target_cache;  // entries are never erased or changed
+
+    const Query& prepared_target(const Site& site, Query& storage, bool cache) const {
+        if (!cache) {
+            storage = prepare(site);
+            return storage;
+        }
+        const SiteKey key = key_of(site);
+        {
+            std::lock_guard<std::mutex> lock(target_mutex);
+            const auto found = target_cache.find(key);
+            if (found != target_cache.end()) return found->second;
+        }
+        Query q = prepare(site);
+        std::lock_guard<std::mutex> lock(target_mutex);
+        if (target_cache.size() >= target_cache_limit) {
+            storage = std::move(q);
+            return storage;
+        }
+        return target_cache.emplace(key, std::move(q)).first->second;
     }
 
     bool visible(const Query& s, const Query& t) const {
@@ -382,7 +528,74 @@ struct PolygonShortestPaths::Impl {
     };
     static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 
-    Tree dijkstra(const Query& source) const {
+    // Dijkstra from the source. With `targets` (and `bounds`, an upper bound of each
+    // target's result, e.g. its direct distance), it stops as soon as the result of every
+    // target is decided: when all nodes the targets attach to are settled, or when the
+    // smallest key left exceeds every target's best length so far (any unsettled node
+    // then ends at least that far, so cannot win or tie). Settled nodes get the same
+    // distance and predecessor as in a full run; finish() picks the same node.
+    Tree dijkstra(const Query& source, const std::vector<const Query*>* targets = nullptr,
+                  std::vector<double> bounds = {}) const {
+        if (!targets || targets->empty()) return dijkstra_full(source);
+        Tree tree{std::vector<double>(nodes.size(), infinity), std::vector<std::size_t>(nodes.size(), none)};
+        // Per node, the (target, attachment length) pairs that end there, as linked lists.
+        std::vector<std::uint32_t> head(nodes.size(), std::numeric_limits<std::uint32_t>::max());
+        struct Link {
+            std::uint32_t next;
+            std::uint32_t target;
+            double length;
+        };
+        std::vector<Link> links;
+        std::size_t remaining = 0;
+        for (std::size_t t = 0; t < targets->size(); ++t) {
+            for (const auto& a : (*targets)[t]->attachments) {
+                if (head[a.node] == std::numeric_limits<std::uint32_t>::max()) ++remaining;
+                links.push_back({head[a.node], static_cast<std::uint32_t>(t), a.length});
+                head[a.node] = static_cast<std::uint32_t>(links.size() - 1);
+            }
+        }
+        double worst = 0;
+        for (double b : bounds) worst = std::max(worst, b);
+        using Entry = std::pair<double, std::size_t>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+        for (const auto& a : source.attachments) {
+            if (a.length < tree.dist[a.node]) {
+                tree.dist[a.node] = a.length;
+                heap.push({a.length, a.node});
+            }
+        }
+        while (!heap.empty() && remaining > 0) {
+            const auto [d, k] = heap.top();
+            if (d > worst) break;
+            heap.pop();
+            if (d > tree.dist[k]) continue;
+            if (head[k] != std::numeric_limits<std::uint32_t>::max()) {
+                --remaining;
+                bool changed = false;
+                for (std::uint32_t l = head[k]; l != std::numeric_limits<std::uint32_t>::max(); l = links[l].next) {
+                    const double through = d + links[l].length;
+                    if (through < bounds[links[l].target]) {
+                        bounds[links[l].target] = through;
+                        changed = true;
+                    }
+                }
+                if (changed) {
+                    worst = 0;
+                    for (double b : bounds) worst = std::max(worst, b);
+                }
+            }
+            for (const auto& [m, w] : adjacency[k]) {
+                if (d + w < tree.dist[m]) {
+                    tree.dist[m] = d + w;
+                    tree.pred[m] = k;
+                    heap.push({d + w, m});
+                }
+            }
+        }
+        return tree;
+    }
+
+    Tree dijkstra_full(const Query& source) const {
         Tree tree{std::vector<double>(nodes.size(), infinity), std::vector<std::size_t>(nodes.size(), none)};
         using Entry = std::pair<double, std::size_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
@@ -431,6 +644,8 @@ struct PolygonShortestPaths::Impl {
         return path;
     }
 
+    std::vector<std::optional<PolygonPath>> one_to_many(const Site& from, const std::vector<Site>& targets,
+                                                        bool cache) const;
     void build(const std::vector<LocalPoint>& input);
 };
 
@@ -473,6 +688,7 @@ void PolygonShortestPaths::Impl::build(const std::vector<LocalPoint>& input) {
     R.reserve(ring.size());
     for (const auto& p : ring) R.push_back(make_point(p));
     for (std::size_t i = 0; i < ring.size(); ++i) edge_boxes.push_back(join(box_of(R[i]), box_of(R[next(i)])));
+    build_grid();
 
     // Groups of vertices at the same location (pinches).
     std::vector<std::size_t> order(ring.size());
@@ -521,6 +737,54 @@ void PolygonShortestPaths::Impl::build(const std::vector<LocalPoint>& input) {
     }
 }
 
+void PolygonShortestPaths::Impl::build_grid() {
+    Box all = edge_boxes.front();
+    for (const auto& b : edge_boxes) all = join(all, b);
+    const double n = static_cast<double>(size());
+    const double width = all.xmax - all.xmin, height = all.ymax - all.ymin;
+    // About one cell per edge; small rings get a single cell.
+    double side = size() <= 16 ? 2 * std::max(width, height) : std::sqrt(width * height / n);
+    if (!(side > 0) || !std::isfinite(side)) side = std::max(width, height);
+    if (!(side > 0) || !std::isfinite(side)) side = 1.0;
+    int exponent = 0;
+    std::frexp(side, &exponent);
+    exponent = std::clamp(exponent, -40, 900);
+    const double limit = 4 * n + 16;
+    for (;; ++exponent) {
+        cell = std::ldexp(1.0, exponent);
+        inv_cell = std::ldexp(1.0, -exponent);
+        base_x = std::floor(all.xmin * inv_cell);
+        base_y = std::floor(all.ymin * inv_cell);
+        const double cx = std::floor(all.xmax * inv_cell) - base_x + 1;
+        const double cy = std::floor(all.ymax * inv_cell) - base_y + 1;
+        if (cx * cy <= limit || exponent >= 1000) {
+            nx = static_cast<int>(cx);
+            ny = static_cast<int>(cy);
+            break;
+        }
+    }
+    const double magnitude = std::max({std::abs(all.xmin), std::abs(all.xmax), std::abs(all.ymin), std::abs(all.ymax)});
+    narrowing = cell > 1e-9 * magnitude;
+    edge_cells.resize(size());
+    cell_start.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) + 1, 0);
+    for (std::size_t i = 0; i < size(); ++i) {
+        const Box& b = edge_boxes[i];
+        edge_cells[i] = {cell_x(b.xmin), cell_x(b.xmax), cell_y(b.ymin), cell_y(b.ymax)};
+        const CellRange& r = edge_cells[i];
+        for (int y = r.y0; y <= r.y1; ++y)
+            for (int x = r.x0; x <= r.x1; ++x) ++cell_start[static_cast<std::size_t>(y) * nx + x + 1];
+    }
+    for (std::size_t k = 1; k < cell_start.size(); ++k) cell_start[k] += cell_start[k - 1];
+    cell_edges.resize(cell_start.back());
+    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < size(); ++i) {
+        const CellRange& r = edge_cells[i];
+        for (int y = r.y0; y <= r.y1; ++y)
+            for (int x = r.x0; x <= r.x1; ++x)
+                cell_edges[fill[static_cast<std::size_t>(y) * nx + x]++] = static_cast<std::uint32_t>(i);
+    }
+}
+
 PolygonShortestPaths::PolygonShortestPaths(const std::vector<LocalPoint>& ring) : impl_(std::make_unique<Impl>()) {
     impl_->build(ring);
 }
@@ -541,24 +805,51 @@ bool PolygonShortestPaths::visible(const Site& from, const Site& to) const {
 }
 
 std::optional<PolygonPath> PolygonShortestPaths::shortest_path(const Site& from, const Site& to) const {
-    return shortest_paths(from, {to}).front();
+    // A one-off target (typically an arbitrary point): not worth caching.
+    return impl_->one_to_many(from, {to}, false).front();
 }
 
 std::vector<std::optional<PolygonPath>> PolygonShortestPaths::shortest_paths(
     const Site& from, const std::vector<Site>& targets) const {
-    const auto& im = *impl_;
-    const auto source = im.prepare(from);
+    return impl_->one_to_many(from, targets, true);
+}
+
+std::vector<std::optional<PolygonPath>> PolygonShortestPaths::Impl::one_to_many(const Site& from,
+                                                                               const std::vector<Site>& targets,
+                                                                               bool cache) const {
+    const auto& im = *this;
     std::vector<std::optional<PolygonPath>> result;
     result.reserve(targets.size());
-    if (source.location == PointLocation::outside) {
+    const auto from_point = make_point(from);
+    const auto from_location = im.locate(from_point);
+    if (from_location == PointLocation::outside) {
         result.resize(targets.size());
         return result;
     }
-    const auto tree = im.dijkstra(source);
-    for (const auto& target : targets) {
-        const auto t = im.prepare(target);
-        result.push_back(im.finish(source, t, tree, im.visible(source, t)));
+    // Targets first: their direct distances bound the results, so the source need not be
+    // attached to nodes farther than the largest bound (a path through such a node is at
+    // least that long: rounded sums of non-negative lengths never decrease), and Dijkstra
+    // can stop early.
+    std::vector<Query> uncached(targets.size());
+    std::vector<const Query*> prepared;
+    prepared.reserve(targets.size());
+    for (std::size_t i = 0; i < targets.size(); ++i) prepared.push_back(&im.prepared_target(targets[i], uncached[i], cache));
+    std::vector<bool> direct(targets.size(), false);
+    std::vector<double> bounds(targets.size(), infinity);
+    double beyond = targets.empty() ? infinity : 0.0;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        const Query& t = *prepared[i];
+        if (t.location == PointLocation::outside) {  // no path: no bound needed
+            bounds[i] = 0.0;
+            continue;
+        }
+        direct[i] = im.visible(from_point, t.point);
+        if (direct[i]) bounds[i] = distance(from_point.approx, t.point.approx);
+        beyond = std::max(beyond, bounds[i]);
     }
+    const auto source = im.prepare(from_point, from_location, beyond);
+    const auto tree = im.dijkstra(source, &prepared, bounds);
+    for (std::size_t i = 0; i < targets.size(); ++i) result.push_back(im.finish(source, *prepared[i], tree, direct[i]));
     return result;
 }
 

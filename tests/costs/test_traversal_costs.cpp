@@ -7,6 +7,7 @@
 #include "osmag/costs/traversal_costs.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
+#include "osmag/model/map.hpp"
 #include "support/support.hpp"
 
 using namespace osmag;
@@ -16,18 +17,7 @@ using model::LocalPoint;
 
 namespace {
 
-struct Loaded {
-    io::Document document;
-    Diagnostics diagnostics;
-    model::AreaGraph graph;
-};
-
-std::unique_ptr<Loaded> load(const std::string& path) {
-    auto read = io::read_file(path);
-    auto loaded = std::unique_ptr<Loaded>(new Loaded{std::move(read.document), std::move(read.diagnostics), {}});
-    loaded->graph = model::AreaGraph::build(loaded->document, loaded->diagnostics);
-    return loaded;
-}
+std::unique_ptr<model::Map> load(const std::string& path) { return model::Map::load(path); }
 
 model::AreaIndex area_named(const model::AreaGraph& graph, const std::string& name) {
     const auto found = graph.find_areas_by_name(name);

@@ -4,6 +4,7 @@
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/model/convert.hpp"
+#include "osmag/model/map.hpp"
 #include "support/support.hpp"
 
 using namespace osmag;
@@ -11,18 +12,7 @@ using namespace osmag::model;
 
 namespace {
 
-struct Loaded {
-    io::ReadResult read;
-    Diagnostics diagnostics;
-    AreaGraph graph;
-};
-
-std::unique_ptr<Loaded> load_fixture(const std::string& name) {
-    auto loaded = std::make_unique<Loaded>();
-    loaded->read = io::read_file(test::fixture("model/" + name));
-    loaded->graph = AreaGraph::build(loaded->read.document, loaded->diagnostics);
-    return loaded;
-}
+std::unique_ptr<Map> load_fixture(const std::string& name) { return Map::load(test::fixture("model/" + name)); }
 
 std::vector<std::vector<std::string>> elements_of(const Diagnostics& diagnostics, const std::string& code) {
     std::vector<std::vector<std::string>> out;
@@ -37,9 +27,8 @@ std::vector<std::vector<std::string>> elements_of(const Diagnostics& diagnostics
 TEST_CASE("Fixture mixed_variants.osm: osmAG:id, way id and name references in one file", "[model][fixtures]") {
     const auto map = load_fixture("mixed_variants.osm");
     const AreaGraph& g = map->graph;
-    CHECK(map->read.diagnostics.empty());
     CHECK(map->diagnostics.empty());
-    CHECK(map->read.document.ways.size() == 9);
+    CHECK(map->document.ways.size() == 9);
     CHECK_FALSE(g.find_area_by_way(-99));  // commented out
     REQUIRE(g.areas().size() == 5);
     REQUIRE(g.passages().size() == 3);
@@ -76,12 +65,12 @@ TEST_CASE("Fixture mixed_variants.osm: osmAG:id, way id and name references in o
     CHECK(g.area(1).polygon[1].x == Approx(9.5504).margin(0.001));
     CHECK(g.area(1).polygon[1].y == Approx(0.0).margin(0.001));
 
-    const auto report = convert_references(map->read.document, g, {RefStyle::osmag_id, true});
+    const auto report = convert_references(map->document, g, {RefStyle::osmag_id, true});
     CHECK(report.ids_assigned == 6);
     CHECK(report.rewritten == 7);  // 10 references, 3 already osmAG:id
     CHECK(report.diagnostics.empty());
     Diagnostics again;
-    const AreaGraph rebuilt = AreaGraph::build(map->read.document, again);
+    const AreaGraph rebuilt = AreaGraph::build(map->document, again);
     CHECK(again.empty());
     CHECK(rebuilt.reference_stats().osmag_id == 10);
     CHECK(rebuilt.area(1).parent == 0);
@@ -96,7 +85,7 @@ TEST_CASE("Fixture dangling.osm", "[model][fixtures]") {
           std::vector<std::vector<std::string>>{{"way/-1"}, {"way/-10"}, {"way/-11"}, {"way/-12"}});
     for (const auto& d : map->diagnostics) {
         CHECK(d.line > 0);
-        CHECK(d.file == map->read.document.source_name);
+        CHECK(d.file == map->document.source_name);
     }
     CHECK(g.area(0).parent_ref.method == RefMethod::dangling);
     CHECK(g.area(0).parent_ref.text == "-125797");

@@ -9,6 +9,7 @@
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/model/convert.hpp"
+#include "osmag/model/map.hpp"
 #include "support/support.hpp"
 
 using namespace osmag;
@@ -16,18 +17,7 @@ using namespace osmag::model;
 
 namespace {
 
-struct Loaded {
-    io::ReadResult read;
-    Diagnostics diagnostics;
-    AreaGraph graph;
-};
-
-std::unique_ptr<Loaded> load(const std::string& path) {
-    auto loaded = std::make_unique<Loaded>();
-    loaded->read = io::read_file(path);
-    loaded->graph = AreaGraph::build(loaded->read.document, loaded->diagnostics);
-    return loaded;
-}
+std::unique_ptr<Map> load(const std::string& path) { return Map::load(path); }
 
 std::size_t count_type(const AreaGraph& graph, AreaType type) {
     return static_cast<std::size_t>(std::count_if(graph.areas().begin(), graph.areas().end(),
@@ -67,8 +57,8 @@ TEST_CASE("ShanghaiTech_merge_2.osm: areas, passages, root, levels", "[model][re
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto map = load(path);
     const AreaGraph& graph = map->graph;
-    CHECK(map->read.document.nodes.size() == 4739);
-    CHECK(map->read.document.ways.size() == 635);
+    CHECK(map->document.nodes.size() == 4739);
+    CHECK(map->document.ways.size() == 635);
     CHECK(graph.areas().size() == 270);
     CHECK(graph.passages().size() == 313);
     REQUIRE(graph.root_node() == io::ElementId{-286717});
@@ -194,7 +184,9 @@ TEST_CASE("SIST_1.osm: the name variant", "[model][real]") {
         }
     }
     CHECK(ambiguous_cor == 7);
-    CHECK(map->diagnostics.size() == 54);
+    // 54 from the model and the reader's warning for the root node id written twice.
+    CHECK(map->diagnostics.size() == 55);
+    CHECK(map->diagnostics.count("osm.duplicate_id") == 1);
     CHECK(map->diagnostics.count("reference.dangling") == 47);
     CHECK(map->diagnostics.count("reference.ambiguous") == 7);
     CHECK(graph.roots().size() == 84);
@@ -207,21 +199,21 @@ TEST_CASE("Real maps: way id → name → way id gives back the same graph", "[m
     auto map = load(path);
     const auto original = references(map->graph);
 
-    const auto to_name = convert_references(map->read.document, map->graph, {RefStyle::name, false});
+    const auto to_name = convert_references(map->document, map->graph, {RefStyle::name, false});
     CHECK(to_name.rewritten == 666);
     CHECK(to_name.diagnostics.size() == 58);
     CHECK(to_name.diagnostics.count("convert.unresolved") == 58);
     Diagnostics named_diagnostics;
-    const AreaGraph named = AreaGraph::build(map->read.document, named_diagnostics);
+    const AreaGraph named = AreaGraph::build(map->document, named_diagnostics);
     const auto named_refs = references(named);
     CHECK(targets(named_refs) == targets(original));
     CHECK(named.reference_stats().name == 666);
     CHECK(named.reference_stats().dangling == 58);
 
-    const auto back = convert_references(map->read.document, named, {RefStyle::way_id, false});
+    const auto back = convert_references(map->document, named, {RefStyle::way_id, false});
     CHECK(back.rewritten == 666);
     Diagnostics back_diagnostics;
-    const AreaGraph rebuilt = AreaGraph::build(map->read.document, back_diagnostics);
+    const AreaGraph rebuilt = AreaGraph::build(map->document, back_diagnostics);
     CHECK(references(rebuilt) == original);  // same texts, methods and targets
     CHECK(back_diagnostics.size() == 58);
 }
@@ -230,18 +222,18 @@ TEST_CASE("Real maps: name → way id → name keeps every target (SIST_1)", "[m
     REAL_MAP_OR_SKIP(path, "SIST_1.osm");
     auto map = load(path);
     const auto original = references(map->graph);
-    const auto to_way = convert_references(map->read.document, map->graph, {RefStyle::way_id, false});
+    const auto to_way = convert_references(map->document, map->graph, {RefStyle::way_id, false});
     CHECK(to_way.rewritten == 467);
     CHECK(to_way.diagnostics.size() == 54);
     Diagnostics d1;
-    const AreaGraph by_way = AreaGraph::build(map->read.document, d1);
+    const AreaGraph by_way = AreaGraph::build(map->document, d1);
     CHECK(targets(references(by_way)) == targets(original));
     CHECK(by_way.reference_stats().way_id == 471);
-    const auto to_name = convert_references(map->read.document, by_way, {RefStyle::name, false});
+    const auto to_name = convert_references(map->document, by_way, {RefStyle::name, false});
     CHECK(to_name.rewritten == 471);
     CHECK(to_name.diagnostics.count("convert.name_not_unique") == 0);
     Diagnostics d2;
-    const AreaGraph by_name = AreaGraph::build(map->read.document, d2);
+    const AreaGraph by_name = AreaGraph::build(map->document, d2);
     CHECK(targets(references(by_name)) == targets(original));
     CHECK(by_name.reference_stats().name == 471);
     CHECK(by_name.reference_stats().ambiguous == 7);
@@ -260,12 +252,12 @@ TEST_CASE("Real maps: assign ids, then every resolved reference uses osmAG:id", 
         }
         auto map = load(*real);
         const auto original = references(map->graph);
-        const auto report = convert_references(map->read.document, map->graph, {RefStyle::osmag_id, true});
+        const auto report = convert_references(map->document, map->graph, {RefStyle::osmag_id, true});
         CHECK(report.ids_assigned == areas_and_passages);
         CHECK(report.rewritten == resolved);
         CHECK(report.diagnostics.size() == dangling + ambiguous);
         Diagnostics diagnostics;
-        const AreaGraph rebuilt = AreaGraph::build(map->read.document, diagnostics);
+        const AreaGraph rebuilt = AreaGraph::build(map->document, diagnostics);
         const auto rows = references(rebuilt);
         CHECK(targets(rows) == targets(original));
         CHECK(rebuilt.reference_stats().osmag_id == resolved);

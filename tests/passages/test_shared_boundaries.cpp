@@ -7,6 +7,7 @@
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/passages/shared_boundaries.hpp"
+#include "osmag/model/map.hpp"
 #include "support/support.hpp"
 
 using osmag::passages::PassagePlacement;
@@ -14,18 +15,7 @@ using Status = PassagePlacement::Status;
 
 namespace {
 
-struct Loaded {
-    osmag::io::Document document;
-    osmag::Diagnostics diagnostics;
-    osmag::model::AreaGraph graph;
-};
-
-std::unique_ptr<Loaded> load(const std::string& path) {
-    auto read = osmag::io::read_file(path);
-    auto loaded = std::unique_ptr<Loaded>(new Loaded{std::move(read.document), std::move(read.diagnostics), {}});
-    loaded->graph = osmag::model::AreaGraph::build(loaded->document, loaded->diagnostics);
-    return loaded;
-}
+std::unique_ptr<osmag::model::Map> load(const std::string& path) { return osmag::model::Map::load(path); }
 
 osmag::model::AreaIndex area(const osmag::model::AreaGraph& graph, const std::string& name) {
     const auto found = graph.find_areas_by_name(name);
