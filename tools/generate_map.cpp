@@ -41,7 +41,8 @@ struct Generator {
     ElementId next_node = -1;
     ElementId next_way = -1;
     // Nodes by (layer, position in mm): polygons of one layer that share a corner share its
-    // node. Layer f holds floor f, layer 0 the campus and building outlines, and layer -1
+    // node. Layer f holds floor f (and the building outline, on floor 1's nodes), layer 0
+    // the campus outline, and layer -1
     // the back-wall corners of elevator and stair wells, common to every floor so that the
     // inter-floor passage lies on the boundary of the well on both floors.
     std::map<std::tuple<int, long long, long long>, ElementId> node_at;
@@ -63,6 +64,9 @@ struct Generator {
     ElementId node(double x, double y, int layer) {
         const auto key = std::make_tuple(layer, std::llround(x * 1000), std::llround(y * 1000));
         if (auto it = node_at.find(key); it != node_at.end()) return it->second;
+        // A well's back-wall corner is also the corner of its neighbours on every floor.
+        const auto well = std::make_tuple(-1, std::get<1>(key), std::get<2>(key));
+        if (auto it = node_at.find(well); it != node_at.end()) return it->second;
         const auto geo = frame.to_geo({x, y});
         osmag::io::Node n;
         n.id = next_node--;
@@ -135,7 +139,10 @@ void building(Generator& g, const Layout& L, int b, double x0, const std::string
         ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
         return ring;
     };
-    g.area(outline(0), B, "Building " + B, "structure", levels, campus, {{"building", "university"}});
+    // The corners of the well walls first: every floor's polygons reuse them (see node()).
+    for (int s = 0; s <= 2; ++s) g.node(x0 + s * L.room_width, D, -1);
+    // The building outline shares floor 1's nodes, so the walkways meet it node to node.
+    g.area(outline(1), B, "Building " + B, "structure", levels, campus, {{"building", "university"}});
     const std::string height = number_text(L.floor_height);
     auto door_x = [&](int slot) { return x0 + slot * L.room_width + L.room_width / 2; };
     for (int f = 1; f <= L.floors; ++f) {

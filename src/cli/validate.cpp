@@ -20,6 +20,7 @@ struct ValidateOptions {
     double outside_tolerance_m = 0.01;
     double boundary_tolerance_m = 0.01;
     double overlap_tolerance_m2 = 0.01;
+    double duplicate_tolerance_m = 0.01;
     bool no_areas = false;
 };
 
@@ -81,6 +82,9 @@ const Registrar registrar{
         app.add_option("--overlap-tolerance", options->overlap_tolerance_m2,
                        "m² of overlap below which an overlap is reported one severity lower (default 0.01)")
             ->check(CLI::NonNegativeNumber);
+        app.add_option("--duplicate-tolerance", options->duplicate_tolerance_m,
+                       "metres below which distinct nodes of neighbouring areas should be one node (default 0.01; 0: off)")
+            ->check(CLI::NonNegativeNumber);
         app.add_flag("--no-areas", options->no_areas, "do not measure overlap/outside areas (faster)");
         return [options]() {
             validation::ValidationOptions validation_options;
@@ -88,6 +92,7 @@ const Registrar registrar{
             validation_options.outside_tolerance_m = options->outside_tolerance_m;
             validation_options.boundary_tolerance_m = options->boundary_tolerance_m;
             validation_options.overlap_tolerance_m2 = options->overlap_tolerance_m2;
+            validation_options.duplicate_tolerance_m = options->duplicate_tolerance_m;
             validation_options.measure_areas = !options->no_areas;
             const auto map = load_map(options->map);
             const auto diagnostics = validation::validate(map->graph, map->diagnostics, validation_options);

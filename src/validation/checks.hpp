@@ -63,5 +63,6 @@ void check_overlaps(Context& context);
 void check_passages(Context& context);
 void check_levels(Context& context);
 void check_graph(Context& context);
+void check_near_duplicate_nodes(Context& context);
 
 }  // namespace osmag::validation::detail

@@ -82,6 +82,7 @@ const std::vector<CheckInfo>& check_catalog() {
         {"area.missing_type", Severity::warning, "an area has no osmAG:areaType", false},
         {"area.unknown_type", Severity::warning, "an area's osmAG:areaType is not a known type", false},
         {"area.missing_level", Severity::error, "an area with a parent has no level", false},
+        {"area.near_duplicate_node", Severity::warning, "two areas on a common level have distinct nodes closer than the duplicate tolerance", false},
         {"hierarchy.child_outside_parent", Severity::error, "a child area is not inside its parent", false},
         {"hierarchy.level_mismatch", Severity::error, "a child's level is not among its parent's levels", false},
         {"hierarchy.leaf_type_parent", Severity::warning, "a room/corridor/stairs/elevator area has children", false},
@@ -239,6 +240,7 @@ Diagnostics run(const model::AreaGraph& graph, const Diagnostics* load, const Va
     detail::check_passages(context);
     detail::check_levels(context);
     detail::check_graph(context);
+    detail::check_near_duplicate_nodes(context);
     auto& items = out.items();
     std::stable_sort(items.begin(), items.end(), [](const Diagnostic& a, const Diagnostic& b) {
         // Unknown lines (0) last; then by line and code.

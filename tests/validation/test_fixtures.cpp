@@ -44,6 +44,7 @@ TEST_CASE("each fixture triggers exactly its diagnostic", "[validation][fixtures
         {"area.missing_type", {{"area.missing_type", 1}}},
         {"area.unknown_type", {{"area.unknown_type", 1}}},
         {"area.missing_level", {{"area.missing_level", 1}}},
+        {"area.near_duplicate_node", {{"area.near_duplicate_node", 1}}},
         {"hierarchy.child_outside_parent", {{"hierarchy.child_outside_parent", 1}}},
         {"hierarchy.level_mismatch", {{"hierarchy.level_mismatch", 1}}},
         {"hierarchy.leaf_type_parent", {{"hierarchy.leaf_type_parent", 1}}},

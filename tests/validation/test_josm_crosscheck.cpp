@@ -128,6 +128,22 @@ public:
         return resolved;
     }
 
+    /// How often `way` runs along the segment given as a GeoJSON line of two points (either direction).
+    std::size_t segment_count(ElementId way_id, const json& segment) const {
+        REQUIRE(segment.size() == 2);
+        const auto at = [&](ElementId node, const json& point) {
+            const auto* n = document_.find_node(node);
+            return n && n->lat == point.at(1).get<double>() && n->lon == point.at(0).get<double>();
+        };
+        const auto& nodes = way(way_id).nodes;
+        std::size_t count = 0;
+        for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+            if ((at(nodes[i], segment[0]) && at(nodes[i + 1], segment[1])) ||
+                (at(nodes[i], segment[1]) && at(nodes[i + 1], segment[0])))
+                ++count;
+        return count;
+    }
+
     const osmag::io::Way& way(ElementId id) const { return *document_.find_way(id); }
     bool is_osmag_element(ElementId way_id) const { return way(way_id).tag("osmAG:type") != nullptr; }
 
@@ -187,7 +203,7 @@ std::vector<ElementId> osmag_ways(const MapIndex& index, const std::vector<std::
 }
 
 Verdict judge(const JosmFinding& finding, const MapIndex& index, const osmag::Diagnostics& diagnostics) {
-    const auto resolved = index.resolve(finding);
+    const auto resolved = finding.test == "Overlapping ways" ? std::vector<std::set<ElementId>>{} : index.resolve(finding);
     const auto single = [&](std::size_t i) {
         REQUIRE(resolved.at(i).size() == 1);
         return *resolved[i].begin();
@@ -200,11 +216,14 @@ Verdict judge(const JosmFinding& finding, const MapIndex& index, const osmag::Di
                                           {way_ref(single(0)), node_ref(single(1))}));
     }
     if (finding.test == "Overlapping ways") {
-        // "Way contains segment twice": the osmAG area, and the drawing-aid ways on that segment.
-        const auto areas = osmag_ways(index, resolved);
-        REQUIRE(areas.size() == 1);
-        return covered_by(
-            find_diagnostic(diagnostics, {"area.self_intersection", "area.spike"}, {way_ref(areas.front())}));
+        // "Way contains segment twice": the way, then each segment it runs along twice
+        // (JOSM writes a highlighted segment as a two-node way with a new id).
+        const auto way = index.ways_matching(finding.features.at(0));
+        REQUIRE(way.size() == 1);
+        const auto area = *way.begin();
+        for (std::size_t i = 1; i < finding.features.size(); ++i)
+            CHECK(index.segment_count(area, finding.features[i].at("geometry").at("coordinates")) == 2);
+        return covered_by(find_diagnostic(diagnostics, {"area.self_intersection", "area.spike"}, {way_ref(area)}));
     }
     if (finding.test == "Duplicated nodes") {
         // Two distinct nodes JOSM rounds to the same position (its 1e-7 degree grid).
@@ -321,16 +340,19 @@ TEST_CASE("JOSM cross-check ShanghaiTech_merge_2: how osmag covers each geometry
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto& check = cross_check(path, "ShanghaiTech_merge_2");
     const auto t = tally(check);
+    // Node -286949, 0.85 mm off E1-ST-08, is named by passage.node_off_boundary and by
+    // area.near_duplicate_node (with node -287000); the first in report order covers it.
     CHECK(t.verdicts == Counts{{"covered: area.repeated_vertex", 2},
-                               {"covered: passage.node_off_boundary", 1},
                                {"no defect: nodes of areas on different levels", 1},
                                {"no defect: the same outline on different levels", 103},
                                {"no defect: ways without osmAG:type (not in the map)", 1},
-                               {"uncovered", 1}});
-    // The building outline (no level) and the level-1 structures E1d-F1 / E1-F1 have
-    // corners 0.5 mm apart (nodes -287203 / -287182); no osmag check relates them.
-    CHECK(t.uncovered == std::vector<std::string>{
-                             "Duplicated nodes / Mixed type duplicated nodes (JOSM ids node/-287203 node/-287182)"});
+                               {"covered: area.near_duplicate_node", 2}});
+    // Every geometry finding is covered. The last one to be: the building outline (no
+    // level) and the level-1 structure E1d-F1 have corners 0.54 mm apart (nodes -287203 /
+    // -287182), which area.near_duplicate_node reports.
+    CHECK(t.uncovered.empty());
+    CHECK(find_diagnostic(check.validated->diagnostics, {"area.near_duplicate_node"},
+                          {"node/-287203", "node/-287182"}) != nullptr);
     // F1-cor-1a (file way -179000; JOSM renumbered it -179006) repeats node -291062: JOSM
     // reports it twice (duplicated way node, and self-intersection at that node).
     const auto* repeated = find_diagnostic(check.validated->diagnostics, {"area.repeated_vertex"},
@@ -360,39 +382,19 @@ TEST_CASE("JOSM cross-check SIST_1: how osmag covers each geometry finding", "[v
     const auto& check = cross_check(path, "SIST_1");
     const auto t = tally(check);
     CHECK(t.verdicts == Counts{{"covered: area.self_intersection", 4},
-                               {"covered: passage.node_off_boundary", 1},
                                {"no defect: nodes of areas on different levels", 1},
                                {"no defect: the same outline on different levels", 82},
                                {"no defect: ways without osmAG:type (not in the map)", 2},
-                               {"uncovered", 1}});
+                               {"covered: area.near_duplicate_node", 2}});
     // As on the merged map (file nodes -283432 / -283411: JOSM shifted SIST_1's node ids
     // by one after the duplicated root node -282940).
-    CHECK(t.uncovered == std::vector<std::string>{
-                             "Duplicated nodes / Mixed type duplicated nodes (JOSM ids node/-283412 node/-283433)"});
+    CHECK(t.uncovered.empty());
+    CHECK(find_diagnostic(check.validated->diagnostics, {"area.near_duplicate_node"},
+                          {"node/-283432", "node/-283411"}) != nullptr);
     // The corridors E1b-F1-COR-01 / E1b-F2-COR-01 run over their first two edges again
     // instead of closing: osmag also says they are not closed.
     for (const char* corridor : {"way/-174982", "way/-174777"}) {
         INFO(corridor);
         CHECK(find_diagnostic(check.validated->diagnostics, {"area.not_closed"}, {corridor}) != nullptr);
-    }
-}
-
-// The JOSM geometry findings osmag does not cover, one FAILED check each (the test case is
-// tagged [!mayfail] so the suite stays green while the validator lacks the check; see
-// docs/josm-crosscheck.md, "Not covered"). The exact list is pinned by the test cases above.
-TEST_CASE("JOSM cross-check: geometry findings osmag does not cover", "[validation][real][josm][!mayfail]") {
-    for (const char* map : {"ShanghaiTech_merge_2", "SIST_1"}) {
-        const auto path = osmag::test::real_map(std::string(map) + ".osm");
-        if (!path) {
-            WARN("SKIPPED: real map " << map << " not found");
-            SUCCEED("skipped");
-            continue;
-        }
-        const auto t = tally(cross_check(*path, map));
-        for (const auto& finding : t.uncovered) {
-            INFO(map << ": " << finding);
-            CHECK(finding.empty());  // fails: no osmag diagnostic covers this JOSM finding
-        }
-        if (t.uncovered.empty()) SUCCEED(map << ": every JOSM geometry finding is covered");
     }
 }

@@ -46,7 +46,7 @@ TEST_CASE("catalogue codes are unique and dotted", "[validation][options]") {
         CHECK(std::string(check.code).find('.') != std::string::npos);
         CHECK(codes.insert(check.code).second);
     }
-    CHECK(codes.size() == 37);
+    CHECK(codes.size() == 38);
 }
 
 TEST_CASE("JSON report", "[validation][report]") {

@@ -29,6 +29,7 @@ TEST_CASE("real map: counts per code", "[validation][real]") {
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto v = validate_file(path);
     const std::map<std::string, std::size_t> expected{
+        {"area.near_duplicate_node", 2},
         {"area.repeated_vertex", 1},
         {"graph.disconnected", 4},
         {"graph.isolated_area", 42},
@@ -45,7 +46,7 @@ TEST_CASE("real map: counts per code", "[validation][real]") {
     };
     CHECK(code_counts(v->diagnostics) == expected);
     CHECK(v->diagnostics.count(Severity::error) == 107);
-    CHECK(v->diagnostics.count(Severity::warning) == 68);
+    CHECK(v->diagnostics.count(Severity::warning) == 70);
     CHECK(v->diagnostics.count(Severity::info) == 241);
 }
 

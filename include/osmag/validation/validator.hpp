@@ -28,6 +28,9 @@ struct ValidationOptions {
     /// An overlap of at most this many m² (measured exactly) is reported one severity lower:
     /// siblings as a warning, unrelated areas as info. Needs measure_areas.
     double overlap_tolerance_m2 = 0.01;
+    /// Distinct nodes of two areas on a common level (neither the other's ancestor) closer
+    /// than this (metres) should be one node: area.near_duplicate_node. 0 disables.
+    double duplicate_tolerance_m = 0.01;
     /// Compute exact areas (CGAL Boolean operations) for reports of overlaps and of parts
     /// outside a parent. Off: only the yes/no decisions and distances.
     bool measure_areas = true;
