@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <queue>
+#include <tuple>
 #include <utility>
 
 #include "osmag/geometry/kernel.hpp"
@@ -534,8 +535,15 @@ struct PolygonShortestPaths::Impl {
     // smallest key left exceeds every target's best length so far (any unsettled node
     // then ends at least that far, so cannot win or tie). Settled nodes get the same
     // distance and predecessor as in a full run; finish() picks the same node.
+    //
+    // With `lazy_source`, source.attachments is ignored: the source is attached lazily.
+    // Each node gets a candidate entry keyed by its distance from the source, popped in
+    // the order a full run would pop its attachment; the visibility test is made only
+    // then, and only when nothing reached the node more cheaply before (then the
+    // attachment cannot matter). On ties the candidate pops first and, when visible,
+    // takes over the node as the attachment would have in a full run.
     Tree dijkstra(const Query& source, const std::vector<const Query*>* targets = nullptr,
-                  std::vector<double> bounds = {}) const {
+                  std::vector<double> bounds = {}, const XP* lazy_source = nullptr) const {
         if (!targets || targets->empty()) return dijkstra_full(source);
         Tree tree{std::vector<double>(nodes.size(), infinity), std::vector<std::size_t>(nodes.size(), none)};
         // Per node, the (target, attachment length) pairs that end there, as linked lists.
@@ -556,19 +564,52 @@ struct PolygonShortestPaths::Impl {
         }
         double worst = 0;
         for (double b : bounds) worst = std::max(worst, b);
-        using Entry = std::pair<double, std::size_t>;
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-        for (const auto& a : source.attachments) {
-            if (a.length < tree.dist[a.node]) {
-                tree.dist[a.node] = a.length;
-                heap.push({a.length, a.node});
+        using Entry = std::tuple<double, std::size_t, int>;  // key, node, 0: candidate attachment
+        std::vector<Entry> entries;
+        std::vector<char> same;
+        if (lazy_source) {
+            const XP& s = *lazy_source;
+            same.assign(nodes.size(), 0);
+            // hypot is within one ulp: a squared length this far above worst² is surely longer.
+            const double far = worst < infinity ? worst * worst * (1 + 1e-6) : infinity;
+            for (std::size_t k = 0; k < nodes.size(); ++k) {
+                const std::size_t v = nodes[k];
+                same[k] = equal(R[v], s);
+                if (same[k]) {
+                    entries.emplace_back(0.0, k, 0);
+                    continue;
+                }
+                const double dx = s.approx.x - ring[v].x, dy = s.approx.y - ring[v].y;
+                if (dx * dx + dy * dy > far) continue;
+                const double length = distance(s.approx, ring[v]);
+                if (length <= worst) entries.emplace_back(length, k, 0);
+            }
+        } else {
+            for (const auto& a : source.attachments) {
+                if (a.length < tree.dist[a.node]) {
+                    tree.dist[a.node] = a.length;
+                    entries.emplace_back(a.length, a.node, 1);
+                }
             }
         }
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(std::greater<Entry>(),
+                                                                                  std::move(entries));
+        std::vector<char> settled(nodes.size(), 0);
         while (!heap.empty() && remaining > 0) {
-            const auto [d, k] = heap.top();
+            const auto [d, k, kind] = heap.top();
             if (d > worst) break;
             heap.pop();
-            if (d > tree.dist[k]) continue;
+            if (settled[k]) continue;
+            if (kind == 0) {
+                if (tree.dist[k] < d) continue;  // reached more cheaply: the attachment cannot matter
+                const std::size_t v = nodes[k];
+                if (!same[k] && !(tangent_at(*lazy_source, v) && visible(*lazy_source, R[v]))) continue;
+                tree.dist[k] = d;
+                tree.pred[k] = none;
+            } else if (d > tree.dist[k]) {
+                continue;
+            }
+            settled[k] = 1;
             if (head[k] != std::numeric_limits<std::uint32_t>::max()) {
                 --remaining;
                 bool changed = false;
@@ -588,14 +629,16 @@ struct PolygonShortestPaths::Impl {
                 if (d + w < tree.dist[m]) {
                     tree.dist[m] = d + w;
                     tree.pred[m] = k;
-                    heap.push({d + w, m});
+                    heap.push({d + w, m, 1});
                 }
             }
         }
         return tree;
     }
 
-    Tree dijkstra_full(const Query& source) const {
+    // A full run, or one that stops once the smallest key left exceeds `limit` (the nodes
+    // settled by then are those of a full run, with the same distances and predecessors).
+    Tree dijkstra_full(const Query& source, double limit = infinity) const {
         Tree tree{std::vector<double>(nodes.size(), infinity), std::vector<std::size_t>(nodes.size(), none)};
         using Entry = std::pair<double, std::size_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
@@ -607,6 +650,7 @@ struct PolygonShortestPaths::Impl {
         }
         while (!heap.empty()) {
             const auto [d, k] = heap.top();
+            if (d > limit) break;
             heap.pop();
             if (d > tree.dist[k]) continue;
             for (const auto& [m, w] : adjacency[k]) {
@@ -646,6 +690,7 @@ struct PolygonShortestPaths::Impl {
 
     std::vector<std::optional<PolygonPath>> one_to_many(const Site& from, const std::vector<Site>& targets,
                                                         bool cache) const;
+    std::optional<PolygonPath> one_to_one(const Site& from, const Site& to) const;
     void build(const std::vector<LocalPoint>& input);
 };
 
@@ -749,7 +794,8 @@ void PolygonShortestPaths::Impl::build_grid() {
     int exponent = 0;
     std::frexp(side, &exponent);
     exponent = std::clamp(exponent, -40, 900);
-    const double limit = 4 * n + 16;
+    // At most 4n + 16 cells, and at most 16n + 256 (edge, cell) entries: many long
+    // diagonal edges would otherwise be listed in O(n) cells each.
     for (;; ++exponent) {
         cell = std::ldexp(1.0, exponent);
         inv_cell = std::ldexp(1.0, -exponent);
@@ -757,11 +803,14 @@ void PolygonShortestPaths::Impl::build_grid() {
         base_y = std::floor(all.ymin * inv_cell);
         const double cx = std::floor(all.xmax * inv_cell) - base_x + 1;
         const double cy = std::floor(all.ymax * inv_cell) - base_y + 1;
-        if (cx * cy <= limit || exponent >= 1000) {
-            nx = static_cast<int>(cx);
-            ny = static_cast<int>(cy);
-            break;
-        }
+        if (cx * cy > 4 * n + 16 && exponent < 1000) continue;
+        nx = static_cast<int>(cx);
+        ny = static_cast<int>(cy);
+        if (exponent >= 1000) break;
+        double entries = 0;
+        for (const auto& b : edge_boxes)
+            entries += static_cast<double>(cell_x(b.xmax) - cell_x(b.xmin) + 1) * (cell_y(b.ymax) - cell_y(b.ymin) + 1);
+        if (entries <= 16 * n + 256 || nx * ny == 1) break;
     }
     const double magnitude = std::max({std::abs(all.xmin), std::abs(all.xmax), std::abs(all.ymin), std::abs(all.ymax)});
     narrowing = cell > 1e-9 * magnitude;
@@ -805,8 +854,7 @@ bool PolygonShortestPaths::visible(const Site& from, const Site& to) const {
 }
 
 std::optional<PolygonPath> PolygonShortestPaths::shortest_path(const Site& from, const Site& to) const {
-    // A one-off target (typically an arbitrary point): not worth caching.
-    return impl_->one_to_many(from, {to}, false).front();
+    return impl_->one_to_one(from, to);
 }
 
 std::vector<std::optional<PolygonPath>> PolygonShortestPaths::shortest_paths(
@@ -829,14 +877,13 @@ std::vector<std::optional<PolygonPath>> PolygonShortestPaths::Impl::one_to_many(
     // Targets first: their direct distances bound the results, so the source need not be
     // attached to nodes farther than the largest bound (a path through such a node is at
     // least that long: rounded sums of non-negative lengths never decrease), and Dijkstra
-    // can stop early.
+    // can stop early. The source is attached lazily, inside Dijkstra.
     std::vector<Query> uncached(targets.size());
     std::vector<const Query*> prepared;
     prepared.reserve(targets.size());
     for (std::size_t i = 0; i < targets.size(); ++i) prepared.push_back(&im.prepared_target(targets[i], uncached[i], cache));
     std::vector<bool> direct(targets.size(), false);
     std::vector<double> bounds(targets.size(), infinity);
-    double beyond = targets.empty() ? infinity : 0.0;
     for (std::size_t i = 0; i < targets.size(); ++i) {
         const Query& t = *prepared[i];
         if (t.location == PointLocation::outside) {  // no path: no bound needed
@@ -845,12 +892,59 @@ std::vector<std::optional<PolygonPath>> PolygonShortestPaths::Impl::one_to_many(
         }
         direct[i] = im.visible(from_point, t.point);
         if (direct[i]) bounds[i] = distance(from_point.approx, t.point.approx);
-        beyond = std::max(beyond, bounds[i]);
     }
-    const auto source = im.prepare(from_point, from_location, beyond);
-    const auto tree = im.dijkstra(source, &prepared, bounds);
+    Query source;
+    source.point = from_point;
+    source.location = from_location;
+    const auto tree = im.dijkstra(source, &prepared, bounds, &from_point);
     for (std::size_t i = 0; i < targets.size(); ++i) result.push_back(im.finish(source, *prepared[i], tree, direct[i]));
     return result;
+}
+
+// One target: the source's Dijkstra runs first (bounded by the direct length when the
+// target is seen directly), then the target is attached lazily. The result is the first
+// attachable node in the order of (length through it, node), the order in which finish()
+// would choose among all attachments, so only the nodes that could beat the best so far
+// get a visibility test.
+std::optional<PolygonPath> PolygonShortestPaths::Impl::one_to_one(const Site& from, const Site& to) const {
+    const XP s = make_point(from);
+    const auto s_location = locate(s);
+    if (s_location == PointLocation::outside) return std::nullopt;
+    Query t;
+    t.point = make_point(to);
+    t.location = locate(t.point);
+    if (t.location == PointLocation::outside) return std::nullopt;
+    const bool direct = visible(s, t.point);
+    const double bound = direct ? distance(s.approx, t.point.approx) : infinity;
+    const Query source = prepare(s, s_location, bound);
+    const Tree tree = dijkstra_full(source, bound);
+    struct Candidate {
+        double through;
+        std::size_t node;
+        double length;
+        bool same;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+        if (!(tree.dist[k] < infinity)) continue;
+        const std::size_t v = nodes[k];
+        const bool same = equal(R[v], t.point);
+        const double length = same ? 0.0 : distance(t.point.approx, ring[v]);
+        const double through = tree.dist[k] + length;
+        if (!(through < bound)) continue;  // the direct path wins (or nothing can)
+        candidates.push_back({through, k, length, same});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        return a.through != b.through ? a.through < b.through : a.node < b.node;
+    });
+    for (const auto& c : candidates) {
+        const std::size_t v = nodes[c.node];
+        if (c.same || (tangent_at(t.point, v) && visible(t.point, R[v]))) {
+            t.attachments.push_back({c.node, c.length});
+            break;
+        }
+    }
+    return finish(source, t, tree, direct);
 }
 
 std::vector<std::optional<PolygonPath>> PolygonShortestPaths::all_pairs(const std::vector<Site>& sites) const {
@@ -859,6 +953,12 @@ std::vector<std::optional<PolygonPath>> PolygonShortestPaths::all_pairs(const st
     std::vector<Impl::Query> queries;
     queries.reserve(n);
     for (const auto& site : sites) queries.push_back(im.prepare(site));
+    {
+        // The sites of a cost table are the usual targets of later one-to-many queries.
+        std::lock_guard<std::mutex> lock(im.target_mutex);
+        for (std::size_t i = 0; i < n && im.target_cache.size() < Impl::target_cache_limit; ++i)
+            im.target_cache.emplace(Impl::key_of(sites[i]), queries[i]);
+    }
     std::vector<std::optional<PolygonPath>> result(n * n);
     for (std::size_t i = 0; i < n; ++i) {
         if (queries[i].location == PointLocation::outside) continue;

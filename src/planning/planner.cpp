@@ -140,6 +140,7 @@ struct Planner::Impl {
     std::vector<int> blocked;                    // 1 when blocked itself
     std::vector<int> dirty;                      // blocked elements inside (hierarchy bypass)
     std::vector<double> size_m2;
+    std::vector<geometry::Box> area_box;  // per area, for point location
     std::vector<std::uint32_t> component;        // of the usable passage graph, per leaf
 
     // Per passage.
@@ -244,9 +245,11 @@ void Planner::Impl::build(bool compute_costs) {
     blocked.assign(na, 0);
     dirty.assign(na, 0);
     size_m2.assign(na, 0.0);
+    area_box.assign(na, geometry::Box{});
     for (const auto& area : graph->areas()) {
         if (area.is_leaf() && model::is_free_space(area.type)) table[area.index] = costs.find(area.index);
         if (area.polygon.size() >= 3) size_m2[area.index] = std::abs(geometry::signed_area(area.polygon));
+        area_box[area.index] = geometry::bounding_box(area.polygon);
     }
     passage_blocked.assign(np, 0);
     z.assign(np, 0.0);
@@ -615,7 +618,7 @@ Location Planner::Impl::locate(const PlacePoint& point) const {
         const auto& cell = index.cells[index.clamp_row(p.y) * index.columns + index.clamp_column(p.x)];
         for (AreaIndex a : cell) {
             const auto& area = graph->area(a);
-            const auto box = geometry::bounding_box(area.polygon);
+            const auto& box = area_box[a];
             if (p.x < box.min_x || p.x > box.max_x || p.y < box.min_y || p.y > box.max_y) continue;
             const auto side = geometry::locate(area.polygon, p);
             if (side == geometry::Side::outside) continue;

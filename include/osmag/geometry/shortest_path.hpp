@@ -57,9 +57,19 @@ struct PolygonPath {
 /// is reported by `is_simple()`. Degenerate rings (fewer than 3 distinct vertices) make
 /// `valid()` false: nothing is inside, no path exists.
 ///
-/// Construction: O(r² n) for n vertices and r reflex vertices (each candidate visibility
-/// edge — bitangent pairs only — is tested against the edges in O(n)). Queries: O(r n)
-/// to attach the source and each target to the graph, O(r² log r) for Dijkstra.
+/// Construction: O(r² n) worst case for n vertices and r reflex vertices (each candidate
+/// visibility edge — bitangent pairs only — is tested against the edges), plus a uniform
+/// grid of the edges (about one cell per edge, O(n) space) so that a visibility or
+/// location test only looks at the edges in the cells the segment or ray crosses: O(n)
+/// worst case, typically O(√n). Queries: attaching a point tests up to r visibility
+/// segments, O(r² log r) for Dijkstra. `shortest_paths` remembers the attachments of its
+/// targets (up to 1024 sites per polygon; `all_pairs` seeds them), attaches the source
+/// lazily inside Dijkstra (a node is tested only when its attachment would be the best way
+/// to it), skips nodes farther than every target's direct distance and stops once every
+/// target is decided; `shortest_path` attaches its target lazily, cheapest candidate
+/// first. These shortcuts change no result: lengths and points are the same as with all
+/// tests done.
+/// Const member functions may be called from several threads (the target memo is locked).
 class PolygonShortestPaths {
 public:
     explicit PolygonShortestPaths(const std::vector<LocalPoint>& ring);
