@@ -7,6 +7,5 @@ map=data/campus.osm
 set -x
 build/bin/osmag info "$map"
 build/bin/osmag validate "$map"
-if build/bin/osmag plan -h >/dev/null 2>&1; then
-  build/bin/osmag plan "$map" --from 2,2,1 --to 58,10,2
-fi
+# From a room on floor 1 of building B1, across the walkway, up B2's stairs, to a room on floor 2.
+build/bin/osmag plan "$map" --from 2,2,1 --to 58,10,2
