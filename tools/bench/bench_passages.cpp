@@ -3,27 +3,32 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
+#include "osmag/model/map.hpp"
 #include "osmag/passages/shared_boundaries.hpp"
 #include "osmag/passages/suggest.hpp"
 
 namespace {
 
-std::string passages_real_map_path() { return std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm"; }
+/// The real map with its model, or nullptr after marking the benchmark skipped.
+std::unique_ptr<osmag::model::Map> load_real_map(benchmark::State& state) {
+    const std::string path = std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm";
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError(("real map not found: " + path).c_str());
+        return nullptr;
+    }
+    return osmag::model::Map::load(path);
+}
 
 /// passages::analyse on the real map (graph built once, outside the loop).
 void BM_SharedBoundariesRealMap(benchmark::State& state) {
-    const std::string path = passages_real_map_path();
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError(("real map not found: " + path).c_str());
-        return;
-    }
-    const auto read = osmag::io::read_file(path);
-    osmag::Diagnostics diagnostics;
-    const auto graph = osmag::model::AreaGraph::build(read.document, diagnostics);
+    const auto map = load_real_map(state);
+    if (!map) return;
+    const auto& graph = map->graph;
     std::size_t pairs = 0;
     for (auto _ : state) {
         const auto result = osmag::passages::analyse(graph);
@@ -37,20 +42,15 @@ BENCHMARK(BM_SharedBoundariesRealMap)->Unit(benchmark::kMillisecond);
 /// suggest_passages with 0.9 m openings on every wall of the real map (on a copy of the
 /// document each iteration; the analysis is done once).
 void BM_SuggestPassagesRealMap(benchmark::State& state) {
-    const std::string path = passages_real_map_path();
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError(("real map not found: " + path).c_str());
-        return;
-    }
-    const auto read = osmag::io::read_file(path);
-    osmag::Diagnostics diagnostics;
-    const auto graph = osmag::model::AreaGraph::build(read.document, diagnostics);
+    const auto map = load_real_map(state);
+    if (!map) return;
+    const auto& graph = map->graph;
     const auto analysis = osmag::passages::analyse(graph);
     osmag::passages::SuggestOptions options;
     options.door_width = 0.9;
     for (auto _ : state) {
         state.PauseTiming();
-        auto document = read.document;
+        auto document = map->document;
         state.ResumeTiming();
         const auto report = osmag::passages::suggest_passages(document, graph, analysis, options);
         benchmark::DoNotOptimize(report.passages.data());
