@@ -14,6 +14,7 @@ option(OSMAG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(OSMAG_BUILD_TESTS "Build the test suite" ON)
 option(OSMAG_BUILD_BENCHMARKS "Build osmag-bench" ON)
 option(OSMAG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OSMAG_BUILD_FUZZERS "Build the libFuzzer harnesses in tools/fuzz (needs clang)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -25,6 +26,9 @@ find_package(GeographicLib REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+# The render module draws SVG itself and rasterises it to PNG with librsvg + cairo.
+pkg_check_modules(OSMAG_RENDER_DEPS REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 
 add_library(osmag_warnings INTERFACE)
 target_compile_options(osmag_warnings INTERFACE -Wall -Wextra
@@ -71,6 +75,10 @@ if(TARGET osmag_model)
   target_link_libraries(osmag_model PRIVATE ${GeographicLib_LIBRARIES})
 endif()
 
+if(TARGET osmag_render)
+  target_link_libraries(osmag_render PRIVATE PkgConfig::OSMAG_RENDER_DEPS)
+endif()
+
 add_library(osmag INTERFACE)
 add_library(osmag::osmag ALIAS osmag)
 set_target_properties(osmag PROPERTIES EXPORT_NAME osmag)
@@ -96,6 +104,10 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/tools/generate_map.cpp)
   add_executable(osmag-generate ${PROJECT_SOURCE_DIR}/tools/generate_map.cpp)
   target_link_libraries(osmag-generate PRIVATE osmag_model CLI11::CLI11 osmag_warnings)
+endif()
+
+if(OSMAG_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/tools/fuzz/CMakeLists.txt)
+  add_subdirectory(tools/fuzz)
 endif()
 
 if(OSMAG_BUILD_TESTS)
