@@ -2,10 +2,13 @@
 //
 //   osmag-generate campus -o data/campus.osm         the bundled example campus
 //   osmag-generate grid --buildings 10 --floors 10 --rooms 50 -o big.osm
+//   osmag-generate grid --buildings 20 --floors 10 --rooms 248 -o campus-100k.osm  (~100,000 areas)
 //
 // Every building is a structure area with one structure area per floor; each floor has a
 // corridor with rooms on both sides (a door each), an elevator and a stair well present on
 // every floor and joined floor to floor by inter-floor passages (level = the upper floor's).
+// A corridor longer than --segment slots is split into segments joined by full-width
+// openings, each segment with its rooms inside a wing structure area.
 // Buildings stand in a row, joined by outdoor walkways at level 1; everything sits inside
 // one campus structure. All areas and passages carry osmAG:id, and references use it.
 #include <CLI/CLI.hpp>
@@ -114,7 +117,14 @@ struct Layout {
     int buildings = 2, floors = 2, rooms = 3;  // rooms per side of the corridor
     double room_width = 4.0, room_depth = 5.0, corridor_width = 2.5, walkway_length = 20.0;
     double floor_height = 3.2, door_width = 1.0;
+    int segment = 12;  // slots (rooms per side, wells included) per corridor segment
 };
+
+int segment_count(const Layout& L) { return (L.rooms + 2 + L.segment - 1) / L.segment; }
+
+std::string corridor_id(const std::string& floor, int segment, int segments) {
+    return floor + "-COR" + (segments > 1 ? std::to_string(segment + 1) : "");
+}
 
 // One building at x0: floors 1..F, corridor along x, rooms south and north of it.
 void building(Generator& g, const Layout& L, int b, double x0, const std::string& campus) {
@@ -149,33 +159,68 @@ void building(Generator& g, const Layout& L, int b, double x0, const std::string
         const std::string F = B + "-F" + std::to_string(f), level = std::to_string(f);
         auto P = [&](double x, double y) { return g.node(x, y, f); };
         g.area(outline(f), F, F, "structure", level, B, {{"height", height}});
-        // Corridor boundary, counter-clockwise: every room corner and door node on both sides.
-        std::vector<ElementId> corridor{P(x0, y_c0)};
-        for (int s = 0; s < slots; ++s) {
-            if (s > 0) corridor.push_back(P(x0 + s * L.room_width, y_c0));
-            corridor.push_back(P(door_x(s) - half_door, y_c0));
-            corridor.push_back(P(door_x(s) + half_door, y_c0));
+        std::vector<std::pair<std::string, std::string>> wing_of(slots);  // slot → (parent, corridor)
+        // The corridor, in segments of at most L.segment slots (one segment: the whole
+        // corridor). Segments meet at full-width openings; with several, each segment and
+        // its rooms form a wing (a structure area), so the hierarchy has a level below
+        // the floor and no corridor polygon carries hundreds of doors.
+        const int segments = segment_count(L);
+        for (int k = 0; k < segments; ++k) {
+            const int s0 = k * L.segment, s1 = std::min(slots, s0 + L.segment);
+            const double xa = x0 + s0 * L.room_width, xb = x0 + s1 * L.room_width;
+            const bool first = k == 0, last = k + 1 == segments;
+            // Counter-clockwise: every room corner and door node on both sides.
+            std::vector<ElementId> corridor{P(xa, y_c0)};
+            for (int s = s0; s < s1; ++s) {
+                if (s > s0) corridor.push_back(P(x0 + s * L.room_width, y_c0));
+                corridor.push_back(P(door_x(s) - half_door, y_c0));
+                corridor.push_back(P(door_x(s) + half_door, y_c0));
+            }
+            corridor.push_back(P(xb, y_c0));
+            // Both ends of the building carry the nodes of a doorway (used on floor 1
+            // where a walkway joins).
+            if (last) {
+                corridor.push_back(P(xb, y_mid - half_door));
+                corridor.push_back(P(xb, y_mid + half_door));
+            }
+            corridor.push_back(P(xb, y_c1));
+            for (int s = s1 - 1; s >= s0; --s) {
+                corridor.push_back(P(door_x(s) + half_door, y_c1));
+                corridor.push_back(P(door_x(s) - half_door, y_c1));
+                if (s > s0) corridor.push_back(P(x0 + s * L.room_width, y_c1));
+            }
+            corridor.push_back(P(xa, y_c1));
+            if (first) {
+                corridor.push_back(P(xa, y_mid + half_door));
+                corridor.push_back(P(xa, y_mid - half_door));
+            }
+            std::string parent = F;
+            if (segments > 1) {
+                // The wing outline carries every vertex on it, like the floor outline.
+                std::vector<ElementId> ring;
+                for (int s = s0; s <= s1; ++s) ring.push_back(P(x0 + s * L.room_width, 0));
+                for (double y : {y_c0, y_mid - half_door, y_mid + half_door, y_c1})
+                    if (!(y == y_mid - half_door || y == y_mid + half_door) || last) ring.push_back(P(xb, y));
+                for (int s = s1; s >= s0; --s) ring.push_back(P(x0 + s * L.room_width, D));
+                for (double y : {y_c1, y_mid + half_door, y_mid - half_door, y_c0})
+                    if (!(y == y_mid - half_door || y == y_mid + half_door) || first) ring.push_back(P(xa, y));
+                parent = F + "-W" + std::to_string(k + 1);
+                g.area(ring, parent, B + " wing " + std::to_string(k + 1) + " floor " + level, "structure", level, F,
+                       {{"height", height}});
+            }
+            const std::string cor = corridor_id(F, k, segments);
+            g.area(corridor, cor, B + " corridor " + level + (segments > 1 ? "." + std::to_string(k + 1) : ""),
+                   "corridor", level, parent, {{"height", height}});
+            if (k > 0)
+                g.passage(P(xa, y_c0), P(xa, y_c1), cor + "-west", corridor_id(F, k - 1, segments), cor, level);
+            for (int s = s0; s < s1; ++s) wing_of[s] = {parent, cor};
         }
-        corridor.push_back(P(x0 + W, y_c0));
-        // Both ends carry the nodes of a doorway (used on floor 1 where a walkway joins).
-        corridor.push_back(P(x0 + W, y_mid - half_door));
-        corridor.push_back(P(x0 + W, y_mid + half_door));
-        corridor.push_back(P(x0 + W, y_c1));
-        for (int s = slots - 1; s >= 0; --s) {
-            corridor.push_back(P(door_x(s) + half_door, y_c1));
-            corridor.push_back(P(door_x(s) - half_door, y_c1));
-            if (s > 0) corridor.push_back(P(x0 + s * L.room_width, y_c1));
-        }
-        corridor.push_back(P(x0, y_c1));
-        corridor.push_back(P(x0, y_mid + half_door));
-        corridor.push_back(P(x0, y_mid - half_door));
-        const std::string cor = F + "-COR";
-        g.area(corridor, cor, B + " corridor " + level, "corridor", level, F, {{"height", height}});
         for (int s = 0; s < slots; ++s) {  // south rooms
             const double a = x0 + s * L.room_width, c = a + L.room_width, dx = door_x(s);
             const std::string id = F + "-S" + std::to_string(s + 1);
+            const auto& [parent, cor] = wing_of[s];
             g.area({P(a, 0), P(c, 0), P(c, y_c0), P(dx + half_door, y_c0), P(dx - half_door, y_c0), P(a, y_c0)}, id,
-                   id, "room", level, F, {{"height", height}});
+                   id, "room", level, parent, {{"height", height}});
             g.passage(P(dx - half_door, y_c0), P(dx + half_door, y_c0), id + "-door", id, cor, level,
                       {{"door", "hinged"}});
         }
@@ -188,8 +233,9 @@ void building(Generator& g, const Layout& L, int b, double x0, const std::string
             else id = F + "-N" + std::to_string(s - 1), type = "room", name = id;
             const ElementId back_east = well ? g.node(c, D, -1) : P(c, D);
             const ElementId back_west = well ? g.node(a, D, -1) : P(a, D);
+            const auto& [parent, cor] = wing_of[s];
             g.area({P(a, y_c1), P(dx - half_door, y_c1), P(dx + half_door, y_c1), P(c, y_c1), back_east, back_west},
-                   id, name, type, level, F, {{"height", height}});
+                   id, name, type, level, parent, {{"height", height}});
             g.passage(P(dx - half_door, y_c1), P(dx + half_door, y_c1), id + "-door", id, cor, level,
                       {{"door", s == 0 ? "sliding" : "hinged"}});
             if (well && f > 1) {  // inter-floor passage: level and height of the upper floor
@@ -224,8 +270,9 @@ int generate(const Layout& L, const std::string& output, bool overwrite) {
                 P(a, y_mid + half_door), P(a, y_mid - half_door)},
                id, "Walkway " + std::to_string(b + 1), "corridor", "1", campus,
                {{"surface", "paving_stones"}, {"indoor", "no"}});
-        const std::string west = "B" + std::to_string(b + 1) + "-F1-COR";
-        const std::string east = "B" + std::to_string(b + 2) + "-F1-COR";
+        const int segments = segment_count(L);
+        const std::string west = corridor_id("B" + std::to_string(b + 1) + "-F1", segments - 1, segments);
+        const std::string east = corridor_id("B" + std::to_string(b + 2) + "-F1", 0, segments);
         g.passage(P(a, y_mid - half_door), P(a, y_mid + half_door), id + "-west", west, id, "1",
                   {{"door", "automatic"}});
         g.passage(P(c, y_mid - half_door), P(c, y_mid + half_door), id + "-east", id, east, "1",
@@ -254,6 +301,10 @@ int main(int argc, char** argv) {
     grid->add_option("--buildings", layout.buildings, "number of buildings")->check(CLI::Range(1, 1000));
     grid->add_option("--floors", layout.floors, "floors per building")->check(CLI::Range(1, 200));
     grid->add_option("--rooms", layout.rooms, "rooms per side of each corridor")->check(CLI::Range(1, 100000));
+    grid->add_option("--segment", layout.segment,
+                     "rooms per side (wells included) per corridor segment; longer corridors are split into wings")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try {
         return generate(layout, output, overwrite);

@@ -121,6 +121,7 @@ struct TraversalCosts::Impl {
     static std::shared_ptr<const AreaResult> compute_area(const model::AreaGraph& graph, const model::Area& area,
                                                           const CostOptions& options);
     void run(const model::AreaGraph& graph, const CostOptions& options, bool reuse);
+    const AreaResult& result_of(AreaIndex area) const;
 };
 
 namespace {
@@ -164,7 +165,9 @@ std::shared_ptr<const AreaResult> TraversalCosts::Impl::compute_area(const model
     c.crossing_points.resize(n);
     c.passage_status.assign(n, {});
     c.matrix.assign(n * n, std::nullopt);
-    c.paths.assign(n * n, {});
+    const bool store_paths = n <= options.store_paths_max_passages;
+    std::vector<std::vector<LocalPoint>> paths;
+    if (store_paths) paths.assign(n * n, {});
     c.reasons.assign(n * n, {});
     result->sites.resize(n);
     result->site_planner.assign(n, -1);
@@ -316,10 +319,12 @@ std::shared_ptr<const AreaResult> TraversalCosts::Impl::compute_area(const model
                 if (!path) continue;
                 const std::size_t cell = members[a] * n + members[b];
                 c.matrix[cell] = path->length;
-                c.paths[cell] = path->points;
+                if (store_paths) paths[cell] = path->points;
             }
         }
     }
+    if (store_paths) c.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths));
+    c.crossing_sites = result->sites;
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = 0; j < n; ++j) {
             const std::size_t cell = i * n + j;
@@ -349,6 +354,7 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
     for (const auto& area : graph.areas()) {
         if (!area.is_leaf() || !model::is_free_space(area.type)) continue;
         Key key = key_of(graph, area, new_options);
+        key.push_back(std::min<std::size_t>(new_options.store_paths_max_passages, ~std::uint64_t{0}));
         std::shared_ptr<const AreaResult> result;
         if (reuse) {
             const auto found = cache.find(key);
@@ -415,10 +421,7 @@ const AreaCosts& TraversalCosts::of(AreaIndex area) const {
 }
 
 std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(AreaIndex area, LocalPoint point) const {
-    const auto found = impl_->by_area.find(area);
-    if (found == impl_->by_area.end())
-        throw std::out_of_range("osmag::costs: area " + std::to_string(area) + " has no cost table");
-    const AreaResult& result = *impl_->results[found->second];
+    const AreaResult& result = impl_->result_of(area);
     const std::size_t n = result.sites.size();
     std::vector<std::optional<geometry::PolygonPath>> paths(n);
     const Site from = Site::point(point);
@@ -438,6 +441,39 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
         break;
     }
     return paths;
+}
+
+const AreaResult& TraversalCosts::Impl::result_of(AreaIndex area) const {
+    const auto found = by_area.find(area);
+    if (found == by_area.end())
+        throw std::out_of_range("osmag::costs: area " + std::to_string(area) + " has no cost table");
+    return *results[found->second];
+}
+
+std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std::size_t j) const {
+    const AreaResult& result = impl_->result_of(area);
+    const AreaCosts& c = result.costs;
+    const std::size_t n = c.size();
+    if (i >= n || j >= n) throw std::out_of_range("osmag::costs: passage position out of range");
+    if (c.paths) return (*c.paths)[i * n + j];
+    if (!c.matrix[i * n + j]) return {};
+    const int k = result.site_planner[i];
+    const auto found = result.planners[static_cast<std::size_t>(k)].shortest_path(result.sites[i], result.sites[j]);
+    return found ? found->points : std::vector<LocalPoint>{};
+}
+
+std::optional<geometry::PolygonPath> TraversalCosts::shortest_path(AreaIndex area, const Site& from,
+                                                                   const Site& to) const {
+    const AreaResult& result = impl_->result_of(area);
+    if (result.planners.size() == 1) return result.planners.front().shortest_path(from, to);
+    for (const auto& planner : result.planners)
+        if (planner.locate(from) != PointLocation::outside) return planner.shortest_path(from, to);
+    return std::nullopt;
+}
+
+const geometry::PolygonShortestPaths* TraversalCosts::free_space(AreaIndex area) const {
+    const AreaResult& result = impl_->result_of(area);
+    return result.planners.size() == 1 ? &result.planners.front() : nullptr;
 }
 
 }  // namespace osmag::costs

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <queue>
 #include <tuple>
@@ -212,6 +213,7 @@ struct PolygonShortestPaths::Impl {
     std::vector<int> group;            // vertices at the same location share a group id
     std::vector<bool> shared;          // the vertex's location occurs more than once
     std::vector<std::vector<std::size_t>> group_members;
+    std::vector<std::size_t> by_position;  // vertex indices sorted by (x, y)
     bool valid = false;
     bool simple = false;
 
@@ -441,6 +443,28 @@ struct PolygonShortestPaths::Impl {
                  (o1 == CGAL::RIGHT_TURN && o2 == CGAL::LEFT_TURN));
     }
 
+    // A path p → vertex v → q cannot be shortened near v: the wedge between the rays to p
+    // and q (the side of the bend, under π) meets the open exterior at v. A vertex where
+    // the ring touches itself is kept (true); a convex or straight one is not.
+    bool bends_at(const XP& p, std::size_t v, const XP& q) const {
+        if (shared[v]) return true;
+        const XP& V = R[v];
+        const XP& A = R[prev(v)];
+        const XP& B = R[next(v)];
+        if (orient(V, A, B) != CGAL::LEFT_TURN) return false;  // not reflex: exterior wedge ≥ π
+        const auto turn = orient(V, p, q);
+        if (turn == CGAL::COLLINEAR) return !ordered(p, V, q);  // straight through: removable
+        const XP& s1 = turn == CGAL::LEFT_TURN ? p : q;
+        const XP& s2 = turn == CGAL::LEFT_TURN ? q : p;
+        const auto inside = [&](const XP& x, const XP& from, const XP& to) {
+            return orient(V, from, x) == CGAL::LEFT_TURN && orient(V, x, to) == CGAL::LEFT_TURN;
+        };
+        if (inside(A, s1, s2) || inside(B, s1, s2) || inside(s1, A, B) || inside(s2, A, B)) return true;
+        // The two wedges coincide: the path runs along both edges at v.
+        return orient(V, s1, A) == CGAL::COLLINEAR && orient(V, s2, B) == CGAL::COLLINEAR && !ordered(s1, V, A) &&
+               !ordered(s2, V, B);
+    }
+
     struct Attachment {
         std::size_t node;
         double length;
@@ -527,6 +551,13 @@ struct PolygonShortestPaths::Impl {
         std::vector<double> dist;
         std::vector<std::size_t> pred;  // node index, or none
     };
+    // Sources of shortest_path_reusing_source: the query and its full tree.
+    struct SourceEntry {
+        Query source;
+        Tree tree;
+    };
+    static constexpr std::size_t source_cache_limit = 64;
+    mutable std::map<SiteKey, std::shared_ptr<const SourceEntry>> source_cache;  // under target_mutex
     static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 
     // Dijkstra from the source. With `targets` (and `bounds`, an upper bound of each
@@ -690,7 +721,7 @@ struct PolygonShortestPaths::Impl {
 
     std::vector<std::optional<PolygonPath>> one_to_many(const Site& from, const std::vector<Site>& targets,
                                                         bool cache) const;
-    std::optional<PolygonPath> one_to_one(const Site& from, const Site& to) const;
+    std::optional<PolygonPath> one_to_one(const Site& from, const Site& to, bool reuse_source = false) const;
     void build(const std::vector<LocalPoint>& input);
 };
 
@@ -741,6 +772,7 @@ void PolygonShortestPaths::Impl::build(const std::vector<LocalPoint>& input) {
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
         return ring[a].x != ring[b].x ? ring[a].x < ring[b].x : ring[a].y < ring[b].y;
     });
+    by_position = order;
     group.assign(ring.size(), 0);
     shared.assign(ring.size(), false);
     for (std::size_t k = 0; k < order.size(); ++k) {
@@ -849,12 +881,29 @@ std::size_t PolygonShortestPaths::visibility_edge_count() const noexcept { retur
 
 PointLocation PolygonShortestPaths::locate(const Site& site) const { return impl_->locate(make_point(site)); }
 
+bool PolygonShortestPaths::bends_at(const Site& previous, LocalPoint vertex, const Site& next) const {
+    const auto& im = *impl_;
+    if (!im.valid) return false;
+    const auto less = [&](std::size_t i, LocalPoint p) {
+        const LocalPoint& r = im.ring[i];
+        return r.x != p.x ? r.x < p.x : r.y < p.y;
+    };
+    const auto first = std::lower_bound(im.by_position.begin(), im.by_position.end(), vertex, less);
+    if (first == im.by_position.end() || !(im.ring[*first] == vertex)) return false;  // not a vertex
+    return im.bends_at(make_point(previous), *first, make_point(next));
+}
+
 bool PolygonShortestPaths::visible(const Site& from, const Site& to) const {
     return impl_->visible(make_point(from), make_point(to));
 }
 
 std::optional<PolygonPath> PolygonShortestPaths::shortest_path(const Site& from, const Site& to) const {
     return impl_->one_to_one(from, to);
+}
+
+std::optional<PolygonPath> PolygonShortestPaths::shortest_path_reusing_source(const Site& from,
+                                                                             const Site& to) const {
+    return impl_->one_to_one(from, to, true);
 }
 
 std::vector<std::optional<PolygonPath>> PolygonShortestPaths::shortest_paths(
@@ -906,9 +955,31 @@ std::vector<std::optional<PolygonPath>> PolygonShortestPaths::Impl::one_to_many(
 // attachable node in the order of (length through it, node), the order in which finish()
 // would choose among all attachments, so only the nodes that could beat the best so far
 // get a visibility test.
-std::optional<PolygonPath> PolygonShortestPaths::Impl::one_to_one(const Site& from, const Site& to) const {
-    const XP s = make_point(from);
-    const auto s_location = locate(s);
+std::optional<PolygonPath> PolygonShortestPaths::Impl::one_to_one(const Site& from, const Site& to,
+                                                                  bool reuse_source) const {
+    std::shared_ptr<const SourceEntry> entry;
+    if (reuse_source) {
+        const SiteKey key = key_of(from);
+        {
+            std::lock_guard<std::mutex> lock(target_mutex);
+            const auto found = source_cache.find(key);
+            if (found != source_cache.end()) entry = found->second;
+        }
+        if (!entry) {
+            // The full tree: the same nodes and distances as the bounded one where that
+            // one settles them, so the result below is the same.
+            auto fresh = std::make_shared<SourceEntry>();
+            const XP point = make_point(from);
+            fresh->source = prepare(point, locate(point));
+            if (fresh->source.location != PointLocation::outside) fresh->tree = dijkstra_full(fresh->source);
+            entry = fresh;
+            std::lock_guard<std::mutex> lock(target_mutex);
+            if (source_cache.size() >= source_cache_limit) source_cache.clear();
+            source_cache.emplace(key, entry);
+        }
+    }
+    const XP s = entry ? entry->source.point : make_point(from);
+    const auto s_location = entry ? entry->source.location : locate(s);
     if (s_location == PointLocation::outside) return std::nullopt;
     Query t;
     t.point = make_point(to);
@@ -916,8 +987,14 @@ std::optional<PolygonPath> PolygonShortestPaths::Impl::one_to_one(const Site& fr
     if (t.location == PointLocation::outside) return std::nullopt;
     const bool direct = visible(s, t.point);
     const double bound = direct ? distance(s.approx, t.point.approx) : infinity;
-    const Query source = prepare(s, s_location, bound);
-    const Tree tree = dijkstra_full(source, bound);
+    Query bounded_source;
+    Tree bounded_tree;
+    if (!entry) {
+        bounded_source = prepare(s, s_location, bound);
+        bounded_tree = dijkstra_full(bounded_source, bound);
+    }
+    const Query& source = entry ? entry->source : bounded_source;
+    const Tree& tree = entry ? entry->tree : bounded_tree;
     struct Candidate {
         double through;
         std::size_t node;

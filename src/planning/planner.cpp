@@ -207,7 +207,6 @@ struct Planner::Impl {
     void relax(std::uint32_t node, double cost, const Parent& from) const;
     std::size_t run_search(bool hierarchical) const;
     std::optional<double> between(PassageIndex from, PassageIndex to, SearchMode mode) const;
-    mutable std::unordered_map<AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons;
 
     void build(bool compute_costs);
     void report_passages();
@@ -218,7 +217,6 @@ struct Planner::Impl {
     void build_hierarchy();
     void mark_dirty(AreaIndex area, int delta);
 
-    const geometry::PolygonShortestPaths& polygon(AreaIndex area) const;
     Location locate(const PlacePoint& point) const;
     PlanResult plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const;
     void expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const;
@@ -237,6 +235,7 @@ void Planner::Impl::build(bool compute_costs) {
     if (compute_costs) {
         costs::CostOptions cost_options;
         cost_options.radius = model->radius_m();
+        cost_options.store_paths_max_passages = options.store_paths_max_passages;
         costs.compute(*graph, cost_options);
     }
     stats.costs_ms = compute_costs ? elapsed_ms(t0) : 0.0;
@@ -598,12 +597,6 @@ void Planner::Impl::build_hierarchy() {
     }
 }
 
-const geometry::PolygonShortestPaths& Planner::Impl::polygon(AreaIndex area) const {
-    auto& slot = polygons[area];
-    if (!slot) slot = std::make_unique<geometry::PolygonShortestPaths>(graph->area(area).polygon);
-    return *slot;
-}
-
 // --- Point location ----------------------------------------------------------------------
 
 Location Planner::Impl::locate(const PlacePoint& point) const {
@@ -950,7 +943,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     }
     std::optional<geometry::PolygonPath> direct;
     if (sa == ga) {
-        direct = polygon(sa).shortest_path(geometry::Site::point(ps), geometry::Site::point(pg));
+        direct = costs.shortest_path(sa, geometry::Site::point(ps), geometry::Site::point(pg));
         if (direct) {
             const double c = segment_cost(sa, direct->length, zg - zs);
             if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
@@ -1001,6 +994,8 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         leg.points = direct->points;
         leg.z_enter = zs;
         leg.z_exit = zg;
+        leg.enter_site = geometry::Site::point(ps);
+        leg.exit_site = geometry::Site::point(pg);
         legs.push_back(std::move(leg));
     } else {
         std::vector<Hop> hops;
@@ -1018,6 +1013,8 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         start_leg.area = sa;
         start_leg.exit = st->passages[first];
         start_leg.points = start_paths[first]->points;
+        start_leg.enter_site = geometry::Site::point(ps);
+        start_leg.exit_site = st->crossing_sites[first];
         start_leg.z_enter = zs;
         start_leg.z_exit = z[start_leg.exit];
         legs.push_back(std::move(start_leg));
@@ -1027,7 +1024,9 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
             leg.area = hop.area;
             leg.enter = t->passages[hop.i];
             leg.exit = t->passages[hop.j];
-            leg.points = t->path(hop.i, hop.j);
+            leg.points = t->has_paths() ? t->path(hop.i, hop.j) : costs.path(hop.area, hop.i, hop.j);
+            leg.enter_site = t->crossing_sites[hop.i];
+            leg.exit_site = t->crossing_sites[hop.j];
             leg.z_enter = z[leg.enter];
             leg.z_exit = z[leg.exit];
             legs.push_back(std::move(leg));
@@ -1038,6 +1037,8 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         goal_leg.enter = gt->passages[last];
         goal_leg.points = goal_paths[last]->points;
         std::reverse(goal_leg.points.begin(), goal_leg.points.end());
+        goal_leg.enter_site = gt->crossing_sites[last];
+        goal_leg.exit_site = geometry::Site::point(pg);
         goal_leg.z_enter = z[goal_leg.enter];
         goal_leg.z_exit = zg;
         legs.push_back(std::move(goal_leg));
@@ -1045,16 +1046,26 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     // A route may pass through a passage whose crossing point it reaches and leaves within
     // the same area (inter-floor passages of one well can share their nodes, so such hops
     // tie with the direct one): merge those legs, the passage is not crossed.
+    // The merged leg is the shortest path between its ends (not through the crossing point).
     std::vector<Leg> merged;
+    std::vector<bool> joined;
     for (auto& leg : legs) {
         if (!merged.empty() && merged.back().area == leg.area) {
             auto& before = merged.back();
             before.points.insert(before.points.end(), leg.points.begin() + (leg.points.empty() ? 0 : 1), leg.points.end());
             before.exit = leg.exit;
+            before.exit_site = leg.exit_site;
             before.z_exit = leg.z_exit;
+            joined.back() = true;
             continue;
         }
         merged.push_back(std::move(leg));
+        joined.push_back(false);
+    }
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+        if (!joined[k]) continue;
+        if (auto path = costs.shortest_path(merged[k].area, merged[k].enter_site, merged[k].exit_site))
+            merged[k].points = std::move(path->points);
     }
     legs = std::move(merged);
     // Unrefined length from the legs, then refinement, then time from the final legs.
@@ -1070,7 +1081,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     result.climbed_m = climbed;
     result.unrefined_length_m = length;
     if (options.refine && legs.size() > 1 && model->radius_m() == 0.0)
-        refine_corridor(*graph, legs, [this](AreaIndex a) -> const geometry::PolygonShortestPaths& { return polygon(a); });
+        refine_corridor(*graph, legs, [this](AreaIndex a) { return costs.free_space(a); });
     double time = 0.0;
     for (const auto& leg : legs) {
         time += model->segment_time(*graph, leg.area, {length_2d(leg.points), leg.z_exit - leg.z_enter});

@@ -2,145 +2,248 @@
 //
 // Simple polygons are CAT(0): the geodesic distance between points moving on two segments
 // is jointly convex, so the corridor length is convex in the crossing parameters and a
-// one-dimensional search per passage, repeated, converges. Crossing points must lie exactly
-// on their passage (the checker and the exact visibility tests demand it), which a point
-// constructed in doubles does only on axis-parallel passages; elsewhere the candidates are
-// the points that are exactly on it.
+// one-dimensional minimisation per passage, repeated, converges. For one passage ab with
+// the neighbouring crossings fixed, the length is D(s, u) + |u q| + |q w| + D(w, t) while
+// the corners u (last before q) and w (first after q) stay the same, minimised where the
+// segment u w meets ab; a corner change is caught by recomputing both legs and repeating.
 #include "refine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
-
-#include "osmag/geometry/polygon.hpp"
 
 namespace osmag::planning {
-
 namespace {
 
 using geometry::Site;
 
-struct Crossing {
-    PassageIndex passage = model::no_index;
-    LocalPoint a, b;        // passage end nodes
-    bool movable = false;   // a two-node passage
-    bool axis_parallel = false;
-    Site site;              // current crossing
-};
+constexpr double infinity = std::numeric_limits<double>::infinity();
 
-Site midpoint_site(const model::Passage& p) {
-    const std::size_t n = p.points.size();
-    if (n % 2 == 1) return Site::point(p.points[n / 2]);
-    return Site::midpoint(p.points[n / 2 - 1], p.points[n / 2]);
+double cross(LocalPoint o, LocalPoint a, LocalPoint b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+/// The parameter t in [0, 1] of the point q = a + t (b − a) minimising |u q| + |q w|.
+double best_parameter(LocalPoint a, LocalPoint b, LocalPoint u, LocalPoint w) {
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    if (!(len2 > 0)) return 0.0;
+    const double su = cross(a, b, u), sw0 = cross(a, b, w);
+    LocalPoint v = w;
+    if ((su > 0 && sw0 > 0) || (su < 0 && sw0 < 0)) {
+        // Both on one side: the path reflects at the line; use the mirror image of w.
+        const double k = 2 * sw0 / len2;
+        v = {w.x + k * dy, w.y - k * dx};
+    }
+    const double su_abs = std::abs(su), sv_abs = std::abs(cross(a, b, v));
+    double t;
+    if (su_abs + sv_abs > 0) {
+        // The crossing divides u v in the ratio of their distances to the line.
+        const double f = su_abs / (su_abs + sv_abs);
+        const LocalPoint q{u.x + f * (v.x - u.x), u.y + f * (v.y - u.y)};
+        t = ((q.x - a.x) * dx + (q.y - a.y) * dy) / len2;
+    } else {
+        // u and w on the line: any point between their projections; take the middle.
+        const LocalPoint m{(u.x + w.x) / 2, (u.y + w.y) / 2};
+        t = ((m.x - a.x) * dx + (m.y - a.y) * dy) / len2;
+    }
+    if (!std::isfinite(t)) return 0.5;
+    return std::clamp(t, 0.0, 1.0);
+}
+
+double length_of(const std::vector<LocalPoint>& points) {
+    double length = 0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+        length += std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+    return length;
+}
+
+/// The shortest path from `from` (whose current shortest path to the old end is `old`,
+/// from.approximate() first) to `to`, by pulling the string: join `to` to the last corner
+/// that sees it, dropping corners the path no longer bends around. nullopt when the last
+/// kept corner does not see `to` (the path needs a new corner): the caller computes it.
+std::optional<std::vector<LocalPoint>> pull(const geometry::PolygonShortestPaths& polygon, const Site& from,
+                                            std::vector<LocalPoint> old, const Site& to) {
+    if (old.empty()) return std::nullopt;
+    old.pop_back();  // the old end
+    while (!old.empty()) {
+        const bool at_start = old.size() == 1;
+        const Site corner = at_start ? from : Site::point(old.back());
+        if (!polygon.visible(corner, to)) return std::nullopt;
+        if (at_start) break;
+        const Site before = old.size() == 2 ? from : Site::point(old[old.size() - 2]);
+        if (polygon.bends_at(before, old.back(), to)) break;
+        old.pop_back();
+    }
+    if (old.empty()) return std::nullopt;
+    old.push_back(to.approximate());
+    return old;
+}
+
+Site site_at(LocalPoint a, LocalPoint b, double t) {
+    if (t <= 0) return Site::point(a);
+    if (t >= 1) return Site::point(b);
+    return Site::on_segment(a, b, t);
 }
 
 }  // namespace
 
-std::size_t refine_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, const PolygonOf& polygon_of) {
+std::size_t refine_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, const FreeSpaceOf& free_space) {
     const std::size_t k = legs.size();
     if (k < 2) return 0;
-    constexpr double infinity = std::numeric_limits<double>::infinity();
+    struct Crossing {
+        LocalPoint a, b;
+        bool movable = false;
+        double t = 0.5;
+    };
     // Ends: start, crossings 1..k-1, goal.
     std::vector<Site> ends(k + 1);
     std::vector<Crossing> crossings(k + 1);
-    ends[0] = Site::point(legs.front().points.front());
-    ends[k] = Site::point(legs.back().points.back());
+    std::vector<const geometry::PolygonShortestPaths*> polygons(k);
+    for (std::size_t m = 0; m < k; ++m) polygons[m] = free_space(legs[m].area);
+    ends[0] = legs.front().enter_site;
+    ends[k] = legs.back().exit_site;
     for (std::size_t m = 1; m < k; ++m) {
+        ends[m] = legs[m].enter_site;
         const auto& p = graph.passage(legs[m].enter);
         auto& c = crossings[m];
-        c.passage = p.index;
-        c.site = midpoint_site(p);
-        if (!(c.site.approximate() == legs[m].points.front())) c.site = Site::point(legs[m].points.front());
-        if (p.points.size() == 2 && !(p.points[0] == p.points[1])) {
+        // Only a crossing on the segment between a two-node passage's nodes moves (a
+        // snapped or multi-node crossing stays where the costs put it).
+        const auto& exit = legs[m - 1].exit_site;
+        if (polygons[m - 1] && polygons[m] && p.points.size() == 2 && !(p.points[0] == p.points[1]) &&
+            ends[m].a == p.points[0] && ends[m].b == p.points[1] && exit.a == ends[m].a && exit.b == ends[m].b &&
+            exit.t == ends[m].t) {
             c.movable = true;
             c.a = p.points[0];
             c.b = p.points[1];
-            c.axis_parallel = c.a.x == c.b.x || c.a.y == c.b.y;
+            c.t = ends[m].t;
         }
-        ends[m] = c.site;
     }
-    const auto geodesic = [&](std::size_t leg, const Site& from, const Site& to) {
-        const auto path = polygon_of(legs[leg].area).shortest_path(from, to);
-        return path ? path->length : infinity;
-    };
+    std::vector<std::vector<LocalPoint>> points(k);
     std::vector<double> piece(k);
-    for (std::size_t m = 0; m < k; ++m) piece[m] = geodesic(m, ends[m], ends[m + 1]);
-    std::size_t moved = 0;
+    for (std::size_t m = 0; m < k; ++m) {
+        points[m] = legs[m].points;
+        piece[m] = points[m].empty() ? infinity : length_of(points[m]);
+    }
+    // The new path of leg `leg` from `from` to `to`, given its current points (`reversed`:
+    // the leg is walked from its far end).
+    const auto leg_path = [&](std::size_t leg, const Site& from, const Site& to, bool reversed)
+        -> std::optional<std::vector<LocalPoint>> {
+        const auto& polygon = *polygons[leg];
+        std::vector<LocalPoint> old = points[leg];
+        if (reversed) std::reverse(old.begin(), old.end());
+        auto pulled = pull(polygon, from, std::move(old), to);
+        if (!pulled) {
+            const auto exact = polygon.shortest_path_reusing_source(from, to);
+            if (!exact) return std::nullopt;
+            pulled = exact->points;
+        }
+        if (reversed) std::reverse(pulled->begin(), pulled->end());
+        return pulled;
+    };
     std::vector<bool> changed(k + 1, false);
-    for (int sweep = 0; sweep < 4; ++sweep) {
+    // A run of crossings m..e joined by straight legs lies, at the optimum, on the straight
+    // line from the corner before m to the corner after e when that line meets every one of
+    // their passages: try that first (coordinate descent alone would zig-zag towards it).
+    const auto straighten = [&](std::size_t m, std::size_t e) {
+        const auto& first_leg = points[m - 1];
+        const auto& last_leg = points[e];
+        const LocalPoint u = first_leg.size() >= 2 ? first_leg[first_leg.size() - 2] : ends[m - 1].approximate();
+        const LocalPoint w = last_leg.size() >= 2 ? last_leg[1] : ends[e + 1].approximate();
+        const LocalPoint r{w.x - u.x, w.y - u.y};
+        std::vector<double> ts;
+        for (std::size_t i = m; i <= e; ++i) {
+            const auto& c = crossings[i];
+            const LocalPoint d{c.b.x - c.a.x, c.b.y - c.a.y};
+            const double denominator = d.x * r.y - d.y * r.x;
+            if (denominator == 0) return false;
+            const double t = ((u.x - c.a.x) * r.y - (u.y - c.a.y) * r.x) / denominator;
+            if (!(t >= 0 && t <= 1)) return false;
+            ts.push_back(t);
+        }
+        bool moves = false;
+        for (std::size_t i = m; i <= e; ++i) moves = moves || std::abs(ts[i - m] - crossings[i].t) > 1e-12;
+        if (!moves) return false;
+        std::vector<Site> sites;
+        for (std::size_t i = m; i <= e; ++i) sites.push_back(site_at(crossings[i].a, crossings[i].b, ts[i - m]));
+        for (std::size_t i = m; i < e; ++i)
+            if (!polygons[i]->visible(sites[i - m], sites[i + 1 - m])) return false;
+        auto before = leg_path(m - 1, ends[m - 1], sites.front(), false);
+        if (!before) return false;
+        auto after = leg_path(e, ends[e + 1], sites.back(), true);
+        if (!after) return false;
+        double current = 0, proposed = length_of(*before) + length_of(*after);
+        for (std::size_t i = m - 1; i <= e; ++i) current += piece[i];
+        std::vector<std::vector<LocalPoint>> middle;
+        for (std::size_t i = m; i < e; ++i) {
+            middle.push_back({sites[i - m].approximate(), sites[i + 1 - m].approximate()});
+            proposed += length_of(middle.back());
+        }
+        if (!(proposed < current - 1e-12 * std::max(1.0, current))) return false;
+        piece[m - 1] = length_of(*before);
+        piece[e] = length_of(*after);
+        points[m - 1] = std::move(*before);
+        points[e] = std::move(*after);
+        for (std::size_t i = m; i < e; ++i) {
+            piece[i] = length_of(middle[i - m]);
+            points[i] = std::move(middle[i - m]);
+        }
+        for (std::size_t i = m; i <= e; ++i) {
+            crossings[i].t = ts[i - m];
+            ends[i] = sites[i - m];
+            changed[i] = true;
+        }
+        return true;
+    };
+    for (int sweep = 0; sweep < 16; ++sweep) {
         bool improved = false;
+        for (std::size_t m = 1; m < k;) {
+            if (!crossings[m].movable || !std::isfinite(piece[m - 1])) {
+                ++m;
+                continue;
+            }
+            std::size_t e = m;
+            while (e + 1 < k && crossings[e + 1].movable && points[e].size() == 2 && std::isfinite(piece[e])) ++e;
+            if (e > m && std::isfinite(piece[e]) && straighten(m, e)) improved = true;
+            m = e + 1;
+        }
         for (std::size_t m = 1; m < k; ++m) {
             auto& c = crossings[m];
-            if (!c.movable) continue;
-            double best = piece[m - 1] + piece[m];
-            if (!std::isfinite(best)) continue;
-            std::optional<Site> best_site;
-            double best_before = 0, best_after = 0;
-            const auto at = [&](double t) {
-                return LocalPoint{c.a.x + t * (c.b.x - c.a.x), c.a.y + t * (c.b.y - c.a.y)};
-            };
-            const auto evaluate = [&](const Site& s) {
-                const double before = geodesic(m - 1, ends[m - 1], s);
-                if (!std::isfinite(before)) return infinity;
-                const double after = geodesic(m, s, ends[m + 1]);
-                const double total = before + after;
-                if (total < best - 1e-12 * std::max(1.0, best)) {
-                    best = total;
-                    best_site = s;
-                    best_before = before;
-                    best_after = after;
-                }
-                return total;
-            };
-            const auto exact_candidate = [&](double t) -> std::optional<Site> {
-                if (t <= 0) return Site::point(c.a);
-                if (t >= 1) return Site::point(c.b);
-                const LocalPoint q = at(t);
-                if (geometry::on_segment(c.a, c.b, q)) return Site::point(q);
-                return std::nullopt;
-            };
-            if (c.axis_parallel) {
-                // Golden-section search on [0, 1]: the length is convex in t.
-                const double ratio = (std::sqrt(5.0) - 1) / 2;
-                double lo = 0, hi = 1;
-                double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
-                double f1 = evaluate(*exact_candidate(x1)), f2 = evaluate(*exact_candidate(x2));
-                for (int step = 0; step < 40 && hi - lo > 1e-9; ++step) {
-                    if (f1 <= f2) {
-                        hi = x2, x2 = x1, f2 = f1;
-                        x1 = hi - ratio * (hi - lo);
-                        f1 = evaluate(*exact_candidate(x1));
-                    } else {
-                        lo = x1, x1 = x2, f1 = f2;
-                        x2 = lo + ratio * (hi - lo);
-                        f2 = evaluate(*exact_candidate(x2));
-                    }
-                }
-                evaluate(Site::point(c.a));
-                evaluate(Site::point(c.b));
-            } else {
-                for (int e = 0; e <= 8; ++e)
-                    if (const auto s = exact_candidate(e / 8.0)) evaluate(*s);
-            }
-            if (best_site) {
-                c.site = *best_site;
-                ends[m] = c.site;
-                piece[m - 1] = best_before;
-                piece[m] = best_after;
+            if (!c.movable || !std::isfinite(piece[m - 1] + piece[m])) continue;
+            for (int step = 0; step < 6; ++step) {
+                const auto& before_points = points[m - 1];
+                const auto& after_points = points[m];
+                const LocalPoint u = before_points.size() >= 2 ? before_points[before_points.size() - 2]
+                                                               : ends[m - 1].approximate();
+                const LocalPoint w = after_points.size() >= 2 ? after_points[1] : ends[m + 1].approximate();
+                const double t = best_parameter(c.a, c.b, u, w);
+                if (std::abs(t - c.t) <= 1e-12) break;
+                const Site candidate = site_at(c.a, c.b, t);
+                auto before = leg_path(m - 1, ends[m - 1], candidate, false);
+                if (!before) break;
+                auto after = leg_path(m, ends[m + 1], candidate, true);
+                if (!after) break;
+                const double before_length = length_of(*before), after_length = length_of(*after);
+                const double current = piece[m - 1] + piece[m];
+                if (!(before_length + after_length < current - 1e-12 * std::max(1.0, current))) break;
+                c.t = t;
+                ends[m] = candidate;
+                piece[m - 1] = before_length;
+                piece[m] = after_length;
+                points[m - 1] = std::move(*before);
+                points[m] = std::move(*after);
                 changed[m] = true;
                 improved = true;
             }
         }
         if (!improved) break;
     }
-    // Rebuild the legs whose ends moved.
-    for (std::size_t m = 0; m < k; ++m) {
-        if (!changed[m] && !changed[m + 1]) continue;
-        const auto path = polygon_of(legs[m].area).shortest_path(ends[m], ends[m + 1]);
-        if (!path) continue;  // cannot happen: its length was finite
-        legs[m].points = path->points;
+    std::size_t moved = 0;
+    for (std::size_t m = 1; m < k; ++m) {
+        if (!changed[m]) continue;
+        ++moved;
+        legs[m - 1].exit_site = ends[m];
+        legs[m].enter_site = ends[m];
     }
-    for (std::size_t m = 1; m < k; ++m) moved += changed[m];
+    for (std::size_t m = 0; m < k; ++m)
+        if (changed[m] || changed[m + 1]) legs[m].points = std::move(points[m]);
     return moved;
 }
 

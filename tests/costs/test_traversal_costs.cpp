@@ -320,3 +320,38 @@ TEST_CASE("A robot radius that closes a neck disconnects the two halves", "[cost
     CHECK(from_left[west]->length == Approx(1.5).margin(1e-3));
     CHECK_FALSE(from_left[1 - west]);
 }
+
+TEST_CASE("Real map: areas above store_paths_max_passages keep costs only; paths on demand agree",
+          "[costs][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = load(path);
+    const auto& graph = map->graph;
+    TraversalCosts all, lean;
+    all.compute(graph);
+    costs::CostOptions options;
+    options.store_paths_max_passages = 4;
+    lean.compute(graph, options);
+    REQUIRE(all.areas().size() == lean.areas().size());
+    std::size_t without = 0, pairs_checked = 0;
+    for (std::size_t k = 0; k < all.areas().size(); ++k) {
+        const auto& a = all.areas()[k];
+        const auto& b = lean.areas()[k];
+        REQUIRE(a.area == b.area);
+        CHECK(a.has_paths());
+        CHECK(b.has_paths() == (b.size() <= 4));
+        without += !b.has_paths();
+        REQUIRE(a.matrix == b.matrix);
+        REQUIRE(a.crossing_sites.size() == a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            CHECK(a.crossing_sites[i].approximate() == a.crossing_points[i]);
+            for (std::size_t j = 0; j < a.size(); ++j) {
+                // Computed again on demand: the same polyline as the stored one.
+                REQUIRE(lean.path(b.area, i, j) == a.path(i, j));
+                ++pairs_checked;
+            }
+        }
+    }
+    CHECK(without == 25);  // areas with more than 4 passages
+    CHECK(pairs_checked == 4218);  // Σ n² = Σ n (568) + 2 · 1825 pairs
+    CHECK_THROWS_AS(lean.path(lean.areas().front().area, 99, 0), std::out_of_range);
+}

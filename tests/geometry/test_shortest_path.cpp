@@ -182,3 +182,28 @@ TEST_CASE("Degenerate rings and outside points give no path", "[shortest_path]")
     REQUIRE(many[1]);
     CHECK(many[1]->length == 3.0);
 }
+
+TEST_CASE("bends_at: a path is taut only where it wraps around a reflex vertex", "[shortest_path]") {
+    // l_room: reflex vertex (1,1); the notch x > 1, y > 1 is outside.
+    const PolygonShortestPaths polygon(l_room);
+    const auto P = [](double x, double y) { return Site::point({x, y}); };
+    // Around the corner from the lower arm to the upper arm: the straight line would leave.
+    CHECK(polygon.bends_at(P(3, 0.5), {1, 1}, P(0.5, 3)));
+    CHECK(polygon.bends_at(P(0.5, 3), {1, 1}, P(3, 0.5)));
+    // The same corner touched by a path whose shortcut stays inside: not taut.
+    CHECK_FALSE(polygon.bends_at(P(1.5, 0.2), {1, 1}, P(0.2, 1.5)));
+    // Straight through the vertex.
+    CHECK_FALSE(polygon.bends_at(P(1.5, 0.5), {1, 1}, P(0.5, 1.5)));
+    // Not a vertex; a convex vertex.
+    CHECK_FALSE(polygon.bends_at(P(3, 0.5), {0.5, 0.5}, P(0.5, 3)));
+    CHECK_FALSE(polygon.bends_at(P(1, 0.5), {0, 0}, P(0.5, 1)));
+    // Along both walls at the corner (the wedges coincide): taut.
+    CHECK(polygon.bends_at(P(4, 1), {1, 1}, P(1, 4)));
+    // A point on an edge as an exact site (the midpoint of the arm's end wall).
+    CHECK(polygon.bends_at(Site::midpoint({4, 0}, {4, 1}), {1, 1}, Site::midpoint({0, 4}, {1, 4})));
+    // Agrees with the shortest paths: every interior vertex of a path bends.
+    const auto path = polygon.shortest_path(P(3.5, 0.5), P(0.5, 3.5));
+    REQUIRE(path);
+    REQUIRE(path->points.size() == 3);
+    CHECK(polygon.bends_at(P(3.5, 0.5), path->points[1], P(0.5, 3.5)));
+}

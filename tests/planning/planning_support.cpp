@@ -110,15 +110,34 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
     if (!near(result.goal.point, goal)) problems.push_back("the route ends far from the goal");
     if (result.legs.empty()) return {"a found route without legs"};
     std::map<model::AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons;
-    const auto site_on_passage = [&](model::PassageIndex p, model::LocalPoint point, std::size_t leg) {
+    // A leg's end on a passage: exactly on one of the passage's segments (a point of the
+    // segment given by its two nodes and a parameter, or a double that lies on it), or the
+    // passage's crossing point. Its rounding must be the leg's first / last point.
+    const auto site_on_passage = [&](model::PassageIndex p, const geometry::Site& site, model::LocalPoint point,
+                                     std::size_t leg) {
         const auto& passage = graph.passage(p);
-        if (point == crossing_point(passage)) return crossing_site(passage.points);
-        bool on = false;
+        if (!(site.approximate() == point))
+            problems.push_back("leg " + std::to_string(leg) + ": its end point is not its exact crossing rounded");
+        if (site.is_point()) {
+            const model::LocalPoint q = site.approximate();
+            if (q == crossing_point(passage)) return crossing_site(passage.points);
+            bool on = false;
+            for (std::size_t k = 1; k < passage.points.size(); ++k)
+                on = on || geometry::on_segment(passage.points[k - 1], passage.points[k], q);
+            if (!on)
+                problems.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
+                                   " off the passage line");
+            return geometry::Site::point(q);
+        }
+        bool on = site.t >= 0.0 && site.t <= 1.0;
+        bool segment = false;
         for (std::size_t k = 1; k < passage.points.size(); ++k)
-            on = on || geometry::on_segment(passage.points[k - 1], passage.points[k], point);
-        if (!on) problems.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
-                                    " off the passage line");
-        return geometry::Site::point(point);
+            segment = segment || (site.a == passage.points[k - 1] && site.b == passage.points[k]) ||
+                      (site.b == passage.points[k - 1] && site.a == passage.points[k]);
+        if (!on || !segment)
+            problems.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
+                               " at a point not on the passage");
+        return site;
     };
     for (std::size_t k = 0; k < result.legs.size(); ++k) {
         const auto& leg = result.legs[k];
@@ -138,12 +157,12 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
                 if (!(p == result.start.point)) problems.push_back(name + ": does not begin at the start");
                 sites.push_back(geometry::Site::point(p));
             } else if (i == 0) {
-                sites.push_back(site_on_passage(leg.enter, p, k));
+                sites.push_back(site_on_passage(leg.enter, leg.enter_site, p, k));
             } else if (i + 1 == leg.points.size() && k + 1 == result.legs.size()) {
                 if (!(p == result.goal.point)) problems.push_back(name + ": does not end at the goal");
                 sites.push_back(geometry::Site::point(p));
             } else if (i + 1 == leg.points.size()) {
-                sites.push_back(site_on_passage(leg.exit, p, k));
+                sites.push_back(site_on_passage(leg.exit, leg.exit_site, p, k));
             } else {
                 sites.push_back(geometry::Site::point(p));
             }
@@ -151,8 +170,12 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
         if (sites.size() == 1 && polygon->locate(sites[0]) == geometry::PointLocation::outside)
             problems.push_back(name + ": its point is outside the area");
         for (std::size_t i = 1; i < sites.size(); ++i)
-            if (!polygon->visible(sites[i - 1], sites[i]))
-                problems.push_back(name + ": segment " + std::to_string(i) + " leaves the area");
+            if (!polygon->visible(sites[i - 1], sites[i])) {
+                const auto a = sites[i - 1].approximate(), b = sites[i].approximate();
+                problems.push_back(name + ": segment " + std::to_string(i) + " of " + std::to_string(sites.size() - 1) +
+                                   " leaves the area: (" + number(a.x) + ", " + number(a.y) + ") to (" + number(b.x) +
+                                   ", " + number(b.y) + ")");
+            }
         if (k > 0) {
             const auto& before = result.legs[k - 1];
             if (before.exit != leg.enter || leg.enter == model::no_index) {
@@ -165,6 +188,10 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
             if (!joins) problems.push_back(name + ": passage " + passage.ref().str() + " does not join the two areas");
             if (!(before.points.back() == leg.points.front()))
                 problems.push_back(name + ": does not begin where the previous leg ends");
+            const auto& a = before.exit_site;
+            const auto& b = leg.enter_site;
+            if (!(a.a == b.a && a.b == b.b && a.t == b.t) && !(a.is_point() && b.is_point()))
+                problems.push_back(name + ": its exact entry is not the previous leg's exact exit");
         }
     }
     return problems;

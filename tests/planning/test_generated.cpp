@@ -124,3 +124,34 @@ TEST_CASE("generated campus: across buildings and floors via the outdoor walkway
     const auto flat = planner.plan(s, g, planning::SearchMode::flat);
     CHECK(flat.cost == Approx(r.cost).epsilon(1e-12));
 }
+
+TEST_CASE("generated grid with wings: long corridors split, hierarchy below the floors", "[planning][generated]") {
+    GENERATOR_OR_SKIP();
+    // 30 rooms per side + 2 wells = 32 slots per floor: wings of 12, 12 and 8 slots.
+    const auto map = test::load_map_file(generate("grid --buildings 2 --floors 2 --rooms 30"));
+    const auto& graph = map->graph;
+    std::size_t wings = 0, corridors = 0;
+    for (const auto& area : graph.areas()) {
+        wings += area.type == model::AreaType::structure && area.name.find(" wing ") != std::string::npos;
+        corridors += area.type == model::AreaType::corridor;
+    }
+    CHECK(wings == 2 * 2 * 3);
+    CHECK(corridors == 2 * 2 * 3 + 1);  // segments and the walkway
+    CHECK(graph.areas().size() == 1 + 2 * (1 + 2 * (1 + 3 + 3 + 64)) + 1);
+    const auto validation = test::run_cli({"validate", generate("grid --buildings 2 --floors 2 --rooms 30")});
+    CHECK(validation.exit_code == 0);
+    planning::Planner planner(graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    CHECK(planner.stats().hierarchy_areas == 1 + 2 + 2 * 2 + 2 * 2 * 3);  // campus, buildings, floors, wings
+    const auto points = random_points(planner, 40, 29);
+    for (std::size_t i = 0; i + 1 < points.size(); i += 2) {
+        const auto flat = planner.plan(points[i], points[i + 1], planning::SearchMode::flat);
+        const auto fast = planner.plan(points[i], points[i + 1]);
+        REQUIRE(fast.found);
+        REQUIRE(flat.found);
+        REQUIRE(fast.cost == Approx(flat.cost).epsilon(1e-12));
+        REQUIRE(fast.length_m <= fast.unrefined_length_m + 1e-9);
+        const auto problems = test::path_problems(graph, fast, points[i], points[i + 1]);
+        INFO((problems.empty() ? std::string() : problems.front()));
+        REQUIRE(problems.empty());
+    }
+}

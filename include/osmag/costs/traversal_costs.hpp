@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -32,6 +33,10 @@ struct CostOptions {
     /// costs.crossing_point_snapped: drawing noise, not a missing link. Farther ones are
     /// costs.passage_outside_area. 0 disables snapping.
     double snap_distance = 0.01;
+    /// Keep the polyline of every pair only in areas with at most this many passages; in
+    /// larger ones (a corridor with hundreds of doors stores n² polylines) TraversalCosts::path
+    /// recomputes a pair's polyline when asked. Costs are stored either way.
+    std::size_t store_paths_max_passages = std::numeric_limits<std::size_t>::max();
 };
 
 /// Stable codes of why a pair has no cost (also the codes of the area's diagnostics).
@@ -60,13 +65,18 @@ struct AreaCosts {
     std::vector<PassageIndex> passages;
     /// Where each passage is crossed (its midpoint, rounded to doubles for output).
     std::vector<LocalPoint> crossing_points;
+    /// The same points exactly (the midpoint of two passage nodes is generally not a
+    /// double; a snapped point lies exactly on the boundary edge).
+    std::vector<geometry::Site> crossing_sites;
     /// Empty when the passage can be used; else a reason code.
     std::vector<std::string> passage_status;
     /// n×n row-major, metres; nullopt where unreachable. Symmetric, 0 on the diagonal of
     /// usable passages.
     std::vector<std::optional<double>> matrix;
     /// n×n polylines from crossing point i to crossing point j; empty where unreachable.
-    std::vector<std::vector<LocalPoint>> paths;
+    /// Null when the area has more passages than CostOptions::store_paths_max_passages
+    /// (TraversalCosts::path computes them then). Shared between copies of the table.
+    std::shared_ptr<const std::vector<std::vector<LocalPoint>>> paths;
     /// n×n; empty where reachable, else a reason code.
     std::vector<std::string> reasons;
     /// What went wrong in this area (codes as in `reason`, plus costs.area_not_simple and
@@ -75,7 +85,9 @@ struct AreaCosts {
 
     std::size_t size() const noexcept { return passages.size(); }
     std::optional<double> cost(std::size_t i, std::size_t j) const { return matrix.at(i * size() + j); }
-    const std::vector<LocalPoint>& path(std::size_t i, std::size_t j) const { return paths.at(i * size() + j); }
+    bool has_paths() const noexcept { return paths != nullptr; }
+    /// The stored polyline. Precondition: has_paths() (else use TraversalCosts::path).
+    const std::vector<LocalPoint>& path(std::size_t i, std::size_t j) const { return paths->at(i * size() + j); }
     const std::string& why_unreachable(std::size_t i, std::size_t j) const { return reasons.at(i * size() + j); }
     /// Position of `passage` in `passages`.
     std::optional<std::size_t> position(PassageIndex passage) const noexcept;
@@ -123,6 +135,19 @@ public:
     /// the point is outside the area's free space). Throws std::out_of_range when the area
     /// has no table. O(r n + r² log r).
     std::vector<std::optional<geometry::PolygonPath>> from_point(AreaIndex area, LocalPoint point) const;
+    /// The polyline from crossing point i to crossing point j of `area` (positions in
+    /// of(area).passages): the stored one, or computed now when the area's paths are not
+    /// stored. Empty where unreachable. Throws std::out_of_range for a bad area or index.
+    std::vector<LocalPoint> path(AreaIndex area, std::size_t i, std::size_t j) const;
+    /// The shortest path inside the area's free space between two exact sites (for path
+    /// refinement: crossing points moved along their passages), or nullopt. The sites must
+    /// lie in the same component of the free space.
+    std::optional<geometry::PolygonPath> shortest_path(AreaIndex area, const geometry::Site& from,
+                                                       const geometry::Site& to) const;
+    /// The area's free space when it is one polygon (no radius: the area's polygon), else
+    /// nullptr (with a radius it may fall apart into several). Throws std::out_of_range
+    /// when the area has no table.
+    const geometry::PolygonShortestPaths* free_space(AreaIndex area) const;
 
 private:
     struct Impl;

@@ -90,10 +90,22 @@ public:
     PointLocation locate(const Site& site) const;
     /// True when the closed segment lies in the closed polygon. O(n).
     bool visible(const Site& from, const Site& to) const;
+    /// True when a path previous → vertex → next (both segments in the polygon) cannot be
+    /// shortened near `vertex`: it is a reflex vertex of the ring and the path bends around
+    /// it. False for a point that is not a vertex, a convex vertex, or a straight passage;
+    /// true at a vertex where the ring touches itself (undecided: kept). A path in a simple
+    /// polygon that bends only at such vertices is the shortest path between its ends
+    /// (simple polygons are CAT(0): local geodesics are global). O(log n).
+    bool bends_at(const Site& previous, LocalPoint vertex, const Site& next) const;
 
     /// Shortest path, or nullopt when `to` cannot be reached from `from` (either point
     /// outside, or a part of the polygon not connected to the other).
     std::optional<PolygonPath> shortest_path(const Site& from, const Site& to) const;
+    /// The same result as shortest_path, but the distances from `from` to every node are
+    /// kept (up to 64 sources per polygon, then the memo starts afresh), so that further
+    /// calls from the same site only attach their target: for many targets from one site,
+    /// one at a time (path refinement). The first call per source costs a full Dijkstra.
+    std::optional<PolygonPath> shortest_path_reusing_source(const Site& from, const Site& to) const;
     /// One Dijkstra from `from`; element i is the path to targets[i].
     std::vector<std::optional<PolygonPath>> shortest_paths(const Site& from,
                                                            const std::vector<Site>& targets) const;

@@ -63,6 +63,10 @@ struct Leg {
     PassageIndex exit = model::no_index;   ///< no_index for the goal leg
     std::vector<LocalPoint> points;        ///< from the entry point to the exit point
     double z_enter = 0.0, z_exit = 0.0;    ///< elevation at the two ends
+    /// The two ends exactly: the start / goal point, or the crossing point on the passage
+    /// (its midpoint, or where refinement moved it: a + t·(b − a) of the passage's nodes,
+    /// generally not a double). points.front() / points.back() are these rounded.
+    geometry::Site enter_site, exit_site;
 };
 
 struct PathPoint {
@@ -99,6 +103,9 @@ struct PlannerOptions {
     /// inside it: coordinates converted from WGS84 (or rounded midpoints of passages on an
     /// outer wall) miss the boundary by nanometres. 0 disables snapping.
     double snap_distance_m = 1e-4;
+    /// Passed to costs::CostOptions: areas with more passages keep costs only, and the
+    /// polyline of a hop through them is computed when a route uses it (memory on big maps).
+    std::size_t store_paths_max_passages = 64;
 };
 
 /// Counts for `osmag plan --stats` and the benchmarks.
