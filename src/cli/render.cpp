@@ -1,0 +1,237 @@
+// osmag render: a picture of one floor or a grid of floors (SVG, or PNG through librsvg),
+// with a route and validation problems on top. docs/render.md describes the picture.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/profile.hpp"
+#include "osmag/render/picture.hpp"
+#include "osmag/render/route.hpp"
+#include "osmag/validation/report.hpp"
+#include "osmag/validation/validator.hpp"
+
+namespace osmag::cli {
+namespace {
+
+struct RenderOptions {
+    MapOptions map;
+    OutputOptions output;
+    std::vector<double> levels;
+    std::string route;
+    std::string from, to, from_latlon, to_latlon;
+    std::string profile = "pedestrian";
+    bool diagnostics = false;
+    std::string min_severity = "warning";
+    int width = 1600;
+    int height = 0;
+    bool leaves = false;
+    bool no_labels = false;
+    bool no_legend = false;
+    std::string title;
+    bool no_title = false;
+    std::string format;
+};
+
+/// "X,Y,LEVEL" → a place. Throws CLI::ValidationError.
+planning::PlacePoint parse_place(const std::string& text, const std::string& option) {
+    double v[3];
+    std::stringstream in(text);
+    std::string item;
+    std::size_t k = 0;
+    while (std::getline(in, item, ',')) {
+        if (k == 3) throw CLI::ValidationError(option, "expected X,Y,LEVEL: " + text);
+        std::size_t used = 0;
+        try {
+            v[k] = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(v[k]))
+            throw CLI::ValidationError(option, "not a number: '" + item + "'");
+        ++k;
+    }
+    if (k != 3) throw CLI::ValidationError(option, "expected X,Y,LEVEL: " + text);
+    return {v[0], v[1], v[2]};
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw io::ReadError(path, 0, "cannot read the file");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+int run(const RenderOptions& options) {
+    // Format: --format, else the output's extension.
+    std::string format = options.format;
+    if (format.empty()) {
+        const auto ext = lower_extension(options.output.path);
+        if (ext == ".svg") format = "svg";
+        else if (ext == ".png") format = "png";
+        else throw CLI::ValidationError("-o", "cannot tell the format from '" + options.output.path +
+                                                  "': name it .svg or .png, or give --format");
+    }
+    if (format == "png" && (options.output.path.empty() || options.output.path == "-"))
+        throw CLI::ValidationError("-o", "a PNG goes to a file: give -o OUT.png");
+    const bool has_start = !options.from.empty() || !options.from_latlon.empty();
+    const bool has_goal = !options.to.empty() || !options.to_latlon.empty();
+    if (!options.route.empty() && (has_start || has_goal))
+        throw CLI::ValidationError("render", "give either --route or --from/--to, not both");
+    if (has_start != has_goal)
+        throw CLI::ValidationError("render", "a start (--from or --from-latlon) needs a goal (--to or --to-latlon)");
+    const bool to_file = !options.output.path.empty() && options.output.path != "-";
+    if (to_file && !options.output.overwrite && std::filesystem::exists(options.output.path)) {
+        std::cerr << "osmag render: " << options.output.path << " exists; use -O/--overwrite to replace it\n";
+        return exit_fatal;
+    }
+    std::optional<render::Route> route;
+    if (!options.route.empty()) {
+        try {
+            route = render::parse_route_json(read_file(options.route));
+        } catch (const render::RouteError& e) {
+            std::cerr << "osmag render: " << options.route << ": " << e.what() << '\n';
+            return exit_fatal;
+        }
+    }
+    Severity min_severity = Severity::warning;
+    if (options.min_severity == "error") min_severity = Severity::error;
+    else if (options.min_severity == "info") min_severity = Severity::info;
+
+    const auto map = load_map(options.map);
+    int exit_code = exit_ok;
+    if (has_start) {
+        // Local X,Y,LEVEL as given, or LAT,LON,LEVEL through the map's frame (as osmag plan).
+        const auto place = [&](const std::string& local, const std::string& latlon, const char* name) {
+            if (!local.empty()) return parse_place(local, name);
+            const auto p = parse_place(latlon, name);
+            if (std::abs(p.x) > 90 || std::abs(p.y) > 180)
+                throw CLI::ValidationError(name, "latitude or longitude out of range");
+            const auto local_point = map->graph.frame().to_local(p.x, p.y);
+            return planning::PlacePoint{local_point.x, local_point.y, p.level};
+        };
+        const auto start = place(options.from, options.from_latlon, "--from");
+        const auto goal = place(options.to, options.to_latlon, "--to");
+        planning::Profile profile;
+        try {
+            profile = planning::resolve_profile(options.profile);
+        } catch (const planning::ProfileError& e) {
+            std::cerr << "osmag render: " << e.what() << '\n';
+            return exit_fatal;
+        }
+        planning::Planner planner(map->graph, planning::make_cost_model(profile));
+        const auto result = planner.plan(start, goal);
+        if (result.found) {
+            route = render::route_from_plan(result);
+        } else {
+            std::cerr << "osmag render: no route (" << result.reason << "): " << result.message
+                      << "; drawing the map without it\n";
+            exit_code = exit_data_problem;
+        }
+    }
+    Diagnostics diagnostics;
+    if (options.diagnostics) diagnostics = validation::validate(map->graph, map->diagnostics);
+
+    render::PictureOptions picture_options;
+    picture_options.levels = options.levels;
+    picture_options.width = options.width;
+    picture_options.height = options.height;
+    picture_options.leaves_only = options.leaves;
+    picture_options.labels = !options.no_labels;
+    picture_options.legend = !options.no_legend;
+    picture_options.min_severity = min_severity;
+    if (!options.no_title) {
+        if (!options.title.empty()) {
+            picture_options.title = options.title;
+        } else {
+            std::ostringstream title;
+            title << std::filesystem::path(map->path).filename().string();
+            if (route) title << std::fixed << std::setprecision(1) << "  \u00b7  route " << route->length_m << " m";
+            if (options.diagnostics) {
+                const auto summary = validation::summarise(diagnostics);
+                title << "  \u00b7  " << summary.errors << (summary.errors == 1 ? " error, " : " errors, ")
+                      << summary.warnings << (summary.warnings == 1 ? " warning" : " warnings");
+                if (min_severity == Severity::info) title << ", " << summary.infos << " infos";
+            }
+            picture_options.title = title.str();
+        }
+    }
+    render::Picture picture;
+    try {
+        picture = render::render_svg(map->graph, picture_options, route ? &*route : nullptr,
+                                     options.diagnostics ? &diagnostics : nullptr);
+    } catch (const render::RenderError& e) {
+        std::cerr << "osmag render: " << e.what() << '\n';
+        return exit_fatal;
+    }
+    if (format == "png") {
+        try {
+            write_output(options.output, render::svg_to_png(picture.svg, picture.width, picture.height));
+        } catch (const render::RenderError& e) {
+            std::cerr << "osmag render: " << e.what() << '\n';
+            return exit_fatal;
+        }
+    } else {
+        write_output(options.output, picture.svg);
+    }
+    if (to_file) {
+        std::cerr << "osmag render: wrote " << options.output.path << " (" << picture.width << "x" << picture.height
+                  << " px, " << picture.stats.panels << (picture.stats.panels == 1 ? " floor, " : " floors, ")
+                  << picture.stats.areas << " areas, " << picture.stats.passages << " passages";
+        if (route) std::cerr << ", route of " << picture.stats.route_points << " points";
+        if (options.diagnostics) std::cerr << ", " << picture.stats.diagnostics << " problems shown";
+        std::cerr << ")\n";
+    }
+    return exit_code;
+}
+
+const Registrar registrar{
+    "render", "draw a floor (or a grid of floors) as SVG or PNG, with a route and validation problems", 80,
+    [](CLI::App& app) {
+        auto options = std::make_shared<RenderOptions>();
+        add_map_options(app, options->map);
+        app.add_option("--level", options->levels, "floor(s) to draw, e.g. --level 1 or --level 1,2 (default: all)")
+            ->delimiter(',');
+        app.add_option("--route", options->route, "draw the route in this file (the output of 'osmag plan --json')");
+        app.add_option("--from", options->from, "plan and draw a route from X,Y,LEVEL (local frame, metres)");
+        app.add_option("--to", options->to, "... to X,Y,LEVEL");
+        app.add_option("--from-latlon", options->from_latlon, "plan from LAT,LON,LEVEL (WGS84)")->excludes("--from");
+        app.add_option("--to-latlon", options->to_latlon, "... to LAT,LON,LEVEL")->excludes("--to");
+        app.add_option("--profile", options->profile, "robot profile for --from/--to (pedestrian, wheeled, legged, FILE)")
+            ->capture_default_str();
+        app.add_flag("--diagnostics", options->diagnostics, "run 'osmag validate' and highlight the problems");
+        app.add_option("--min-severity", options->min_severity, "least severe problem drawn: error, warning, info")
+            ->check(CLI::IsMember({"error", "warning", "info"}))
+            ->capture_default_str();
+        app.add_option("--width", options->width, "picture width in pixels")->check(CLI::Range(200, 20000))
+            ->capture_default_str();
+        app.add_option("--height", options->height, "picture height in pixels (default: what the floors need)")
+            ->check(CLI::Range(150, 20000));
+        app.add_flag("--leaves", options->leaves, "draw only leaf areas (no structure outlines)");
+        app.add_flag("--no-labels", options->no_labels, "no area names");
+        app.add_flag("--no-legend", options->no_legend, "no legend and scale bar");
+        auto* title = app.add_option("--title", options->title, "title above the floors (default: file name and summary)");
+        app.add_flag("--no-title", options->no_title, "no title")->excludes(title);
+        app.add_option("--format", options->format, "svg or png (default: from the output file's extension)")
+            ->check(CLI::IsMember({"svg", "png"}));
+        app.add_option("-o,--output", options->output.path, "output file OUT.svg or OUT.png ('-': SVG on stdout)")
+            ->required();
+        app.add_flag("-O,--overwrite", options->output.overwrite, "replace the output file if it exists");
+        return [options] { return run(*options); };
+    }};
+
+}  // namespace
+}  // namespace osmag::cli

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Regenerates the README pictures in docs/pictures/ with the tool itself:
+#   campus-route.png     the bundled example, both floors, the route of tools/example.sh
+#   real-route.png       the real map, a route from building F (level 1) to SIST (level 2)
+#   real-validation.png  the real map's validation errors and warnings
+# Usage: tools/pictures.sh   (after building; OSMAG=path/to/osmag and OSMAG_REAL_DATA=folder
+# of the real maps override the defaults build/bin/osmag and ../shared/data/real)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+osmag=${OSMAG:-build/bin/osmag}
+real=${OSMAG_REAL_DATA:-../shared/data/real}/ShanghaiTech_merge_2.osm
+out=docs/pictures
+mkdir -p "$out"
+set -x
+"$osmag" render data/campus.osm --from 2,2,1 --to 58,10,2 --width 1600 -O -o "$out/campus-route.png"
+if [ -f "$real" ]; then
+  # Query 1 of ShanghaiTech_merge_2.queries.csv (the paper's kind of route), planned, then drawn.
+  route=$(mktemp --suffix=.json)
+  trap 'rm -f "$route"' EXIT
+  "$osmag" plan "$real" --from-latlon 31.17860395941,121.59029510275,1 \
+    --to-latlon 31.17948951096,121.59117248704,2 --json -O -o "$route"
+  "$osmag" render "$real" --route "$route" --width 1600 -O -o "$out/real-route.png"
+  "$osmag" render "$real" --diagnostics --width 1600 -O -o "$out/real-validation.png"
+else
+  echo "real map $real not found: skipping its pictures" >&2
+fi
