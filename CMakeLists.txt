@@ -28,7 +28,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 # The render module draws SVG itself and rasterises it to PNG with librsvg + cairo.
-pkg_check_modules(OSMAG_RENDER_DEPS REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
+pkg_check_modules(OSMAG_RENDER_DEPS REQUIRED IMPORTED_TARGET librsvg-2.0 cairo libpng zlib)
 
 add_library(osmag_warnings INTERFACE)
 target_compile_options(osmag_warnings INTERFACE -Wall -Wextra
