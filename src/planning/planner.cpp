@@ -160,6 +160,14 @@ struct Planner::Impl {
     };
     std::vector<Edge> edges;
     double lower_bound = 0.0;
+    // ALT: costs from a few landmark passages to every passage (row per landmark; infinity
+    // where unreachable), and per query the cost from each landmark to the goal. By the
+    // triangle inequality d(L, goal) − d(L, v) is a lower bound of d(v, goal), and it is
+    // consistent; blocking only raises costs, so it stays a lower bound.
+    std::vector<PassageIndex> landmarks;
+    std::vector<double> landmark_cost;
+    mutable std::vector<double> landmark_goal;
+    void build_landmarks();
 
     // Hierarchy: per non-leaf area, its boundary passages (sorted) and the costs between them.
     struct Summary {
@@ -202,6 +210,8 @@ struct Planner::Impl {
     mutable LocalPoint target;
     mutable double target_z = 0.0;
     std::uint32_t begin_search(LocalPoint goal_xy, double goal_z) const;
+    /// After the goal passages and their costs are set: d(L, goal) for every landmark.
+    void set_landmark_goal(const std::vector<std::pair<PassageIndex, double>>& goals) const;
     void open_ancestors(AreaIndex area) const;
     double heuristic(std::uint32_t node) const;
     void relax(std::uint32_t node, double cost, const Parent& from) const;
@@ -268,6 +278,7 @@ void Planner::Impl::build(bool compute_costs) {
     evaluate_model();
     build_graph();
     build_components();
+    build_landmarks();
     stats.graph_ms = elapsed_ms(t0);
     t0 = std::chrono::steady_clock::now();
     if (options.hierarchy) build_hierarchy();
@@ -377,6 +388,65 @@ void Planner::Impl::build_graph() {
     stats.edges = edges.size();
     stats.usable_passages = 0;
     for (std::size_t p = 0; p < np; ++p) stats.usable_passages += (edge_begin[p + 1] > edge_begin[p]) ? 1 : 0;
+}
+
+void Planner::Impl::build_landmarks() {
+    const std::size_t np = graph->passages().size();
+    landmarks.clear();
+    landmark_cost.clear();
+    std::vector<PassageIndex> candidates;
+    for (PassageIndex p = 0; p < np; ++p)
+        if (edge_begin[p + 1] > edge_begin[p]) candidates.push_back(p);
+    const std::size_t count = std::min(options.landmarks, candidates.size());
+    if (count == 0) return;
+    // Farthest-point selection in 3D over the crossing points: landmarks on the map's rim.
+    const auto distance = [&](PassageIndex a, PassageIndex b) {
+        const double dx = crossing[a].x - crossing[b].x, dy = crossing[a].y - crossing[b].y, dz = z[a] - z[b];
+        return std::sqrt(dx * dx + dy * dy + dz * dz);
+    };
+    std::vector<double> nearest(candidates.size(), infinity);
+    std::size_t pick = 0;
+    for (std::size_t k = 1; k < candidates.size(); ++k)
+        if (distance(candidates[k], candidates[0]) > distance(candidates[pick], candidates[0])) pick = k;
+    using Item = std::pair<double, PassageIndex>;
+    std::vector<double> dist(np);
+    while (landmarks.size() < count) {
+        const PassageIndex landmark = candidates[pick];
+        landmarks.push_back(landmark);
+        std::fill(dist.begin(), dist.end(), infinity);
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+        dist[landmark] = 0.0;
+        heap.push({0.0, landmark});
+        while (!heap.empty()) {
+            const auto [d, u] = heap.top();
+            heap.pop();
+            if (d > dist[u]) continue;
+            for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
+                const double through = d + edges[e].cost;
+                if (through < dist[edges[e].to]) {
+                    dist[edges[e].to] = through;
+                    heap.push({through, edges[e].to});
+                }
+            }
+        }
+        landmark_cost.insert(landmark_cost.end(), dist.begin(), dist.end());
+        pick = 0;
+        for (std::size_t k = 0; k < candidates.size(); ++k) {
+            nearest[k] = std::min(nearest[k], distance(candidates[k], landmark));
+            if (nearest[k] > nearest[pick]) pick = k;
+        }
+        if (!(nearest[pick] > 0)) break;  // every candidate is a landmark's location
+    }
+    landmark_goal.assign(landmarks.size(), infinity);
+}
+
+void Planner::Impl::set_landmark_goal(const std::vector<std::pair<PassageIndex, double>>& goals) const {
+    const std::size_t np = graph->passages().size();
+    for (std::size_t l = 0; l < landmarks.size(); ++l) {
+        double best = infinity;
+        for (const auto& [p, cost] : goals) best = std::min(best, landmark_cost[l * np + p] + cost);
+        landmark_goal[l] = best;
+    }
 }
 
 void Planner::Impl::build_components() {
@@ -782,9 +852,19 @@ void Planner::Impl::open_ancestors(AreaIndex area) const {
 }
 
 double Planner::Impl::heuristic(std::uint32_t node) const {
-    if (node == graph->passages().size() || lower_bound == 0.0) return 0.0;
-    const double dx = crossing[node].x - target.x, dy = crossing[node].y - target.y, dz = z[node] - target_z;
-    return lower_bound * std::sqrt(dx * dx + dy * dy + dz * dz);
+    const std::size_t np = graph->passages().size();
+    if (node == np) return 0.0;
+    double h = 0.0;
+    if (lower_bound > 0.0) {
+        const double dx = crossing[node].x - target.x, dy = crossing[node].y - target.y, dz = z[node] - target_z;
+        h = lower_bound * std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    for (std::size_t l = 0; l < landmarks.size(); ++l) {
+        const double to_goal = landmark_goal[l], to_node = landmark_cost[l * np + node];
+        // Both finite: a bound. Scaled down by 1e-12 so that rounding never overestimates.
+        if (to_goal < infinity && to_node < infinity) h = std::max(h, (to_goal - to_node) * (1 - 1e-12));
+    }
+    return h;
 }
 
 void Planner::Impl::relax(std::uint32_t node, double cost, const Parent& from) const {
@@ -874,6 +954,7 @@ std::optional<double> Planner::Impl::between(PassageIndex from, PassageIndex to,
     goal_stamp[to] = generation;
     goal_cost[to] = 0.0;
     goal_position[to] = 0;
+    set_landmark_goal({{to, 0.0}});
     relax(from, 0.0, {none, Via::start, 0, 0, 0});
     run_search(hierarchical);
     if (stamp[goal_node] != generation || !std::isfinite(g[goal_node])) return std::nullopt;
@@ -931,6 +1012,12 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         goal_stamp[p] = gen;
         goal_cost[p] = c;
         goal_position[p] = static_cast<std::uint32_t>(i);
+    }
+    if (!landmarks.empty()) {
+        std::vector<std::pair<PassageIndex, double>> goals;
+        for (std::size_t i = 0; i < gt->size(); ++i)
+            if (goal_stamp[gt->passages[i]] == gen) goals.push_back({gt->passages[i], goal_cost[gt->passages[i]]});
+        set_landmark_goal(goals);
     }
     bool start_connected = false;
     for (std::size_t i = 0; i < st->size(); ++i) {
@@ -1240,6 +1327,7 @@ void Planner::refresh_costs() {
     impl_->evaluate_model();
     impl_->build_graph();
     impl_->build_components();
+    impl_->build_landmarks();
     if (impl_->options.hierarchy) impl_->build_hierarchy();
 }
 

@@ -203,3 +203,56 @@ TEST_CASE("real map: an elevator door out of service, then the other elevator", 
     planner.unblock_all();
     CHECK(planner.plan(q.start, q.goal).cost == Approx(before.cost).epsilon(1e-12));
 }
+
+TEST_CASE("real map: the ALT landmarks change no cost, only the work", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    const auto model = planning::make_cost_model(*planning::builtin_profile("wheeled"));
+    planning::PlannerOptions plain;
+    plain.landmarks = 0;
+    plain.hierarchy = false;
+    const planning::Planner reference(graph, model, plain);  // Euclidean bound only, flat
+    const planning::Planner planner(graph, model);            // 8 landmarks, hierarchy
+    const std::size_t n = graph.passages().size();
+    std::size_t mismatches = 0, found = 0;
+    for (model::PassageIndex a = 0; a < n; a += 3) {
+        for (model::PassageIndex b = 0; b < n; ++b) {
+            const auto want = reference.passage_to_passage(a, b, planning::SearchMode::flat);
+            for (const auto mode : {planning::SearchMode::flat, planning::SearchMode::hierarchical}) {
+                const auto got = planner.passage_to_passage(a, b, mode);
+                mismatches += want.has_value() != got.has_value() ||
+                              (want && std::abs(*want - *got) > 1e-9 * std::max(1.0, *want));
+            }
+            found += want.has_value();
+        }
+    }
+    CHECK(mismatches == 0);
+    CHECK(found > 3000);
+    // Point queries: the same cost, and fewer nodes settled over all of them.
+    std::mt19937 random(5);
+    std::size_t expanded_plain = 0, expanded_alt = 0, routes = 0;
+    for (int q = 0; q < 200; ++q) {
+        const auto pick = [&]() {
+            for (;;) {
+                const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
+                if (area.polygon.size() < 3 || area.levels.empty()) continue;
+                const auto u = area.polygon[random() % area.polygon.size()];
+                const auto v = area.polygon[random() % area.polygon.size()];
+                const PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
+                if (reference.locate(p).found) return p;
+            }
+        };
+        const auto s = pick(), g = pick();
+        const auto want = reference.plan(s, g, planning::SearchMode::flat);
+        const auto got = planner.plan(s, g, planning::SearchMode::flat);
+        REQUIRE(want.found == got.found);
+        if (!want.found) continue;
+        ++routes;
+        REQUIRE(got.cost == Approx(want.cost).epsilon(1e-12));
+        expanded_plain += want.expanded;
+        expanded_alt += got.expanded;
+    }
+    CHECK(routes > 50);
+    CHECK(expanded_alt < expanded_plain);
+}

@@ -106,6 +106,10 @@ struct PlannerOptions {
     /// Passed to costs::CostOptions: areas with more passages keep costs only, and the
     /// polyline of a hop through them is computed when a route uses it (memory on big maps).
     std::size_t store_paths_max_passages = 64;
+    /// Landmarks of the ALT heuristic (costs from each to every passage, precomputed: one
+    /// Dijkstra each; 8 × 8 bytes per passage). 0: the Euclidean bound only. Either way the
+    /// search returns the same costs.
+    std::size_t landmarks = 8;
 };
 
 /// Counts for `osmag plan --stats` and the benchmarks.
