@@ -156,7 +156,20 @@ std::string qualified_name(const xmlChar* localname, const xmlChar* prefix) {
 std::string trimmed(const char* message) {
     std::string text = message ? message : "unknown error";
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    // A ReadError is one line ("file:line: problem"); libxml2 puts details on a second.
+    for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at))
+        text.replace(at, 1, "; ");
     return text;
+}
+
+/// libxml2's "Input is not proper UTF-8, indicate encoding !; Bytes: 0xE9 0x20" in words a
+/// map author can act on; other messages unchanged.
+std::string explained(const std::string& message) {
+    if (message.rfind("Input is not proper UTF-8", 0) != 0) return message;
+    const auto bytes = message.find("Bytes: ");
+    return "the text is not valid UTF-8" +
+           (bytes == std::string::npos ? std::string() : " (" + message.substr(bytes) + ")") +
+           "; save the file as UTF-8, or name its encoding in <?xml version='1.0' encoding='...'?>";
 }
 
 std::string describe(NumberProblem problem, const char* name, const std::string* text, const char* range) {
@@ -253,6 +266,7 @@ private:
     std::optional<ReadError> fatal_;
     std::exception_ptr exception_;
 
+    static constexpr int max_element_depth = 256;  // libxml2's own limit for trees
     int depth_ = 0;  // open elements
     bool root_seen_ = false, root_closed_ = false;
     Open open_ = Open::none;      // element at depth 2, at the end of its vector
@@ -394,7 +408,7 @@ private:
             self->fatal_.emplace(self->source_, error->line,
                                  limit ? "too large: a name, start tag, value or text exceeds libxml2's size limits (" +
                                              message + ")"
-                                       : "malformed XML: " + message);
+                                       : "malformed XML: " + explained(message));
         } catch (...) {
             self->exception_ = std::current_exception();
         }
@@ -461,6 +475,14 @@ private:
     void start(const xmlChar* localname, const xmlChar* prefix, int nb_namespaces, const xmlChar** namespaces,
                int nb_attributes, const xmlChar** attributes) {
         const int at_line = line();
+        // OSM XML nests 3 levels (osm > node > tag); libxml2's SAX mode has no depth limit,
+        // and each level costs memory in its stacks: a 100 MB file of "<a>" would take GBs.
+        if (depth_ >= max_element_depth) {
+            fail("too deep: elements are nested more than " + std::to_string(max_element_depth) +
+                     " levels (OSM XML needs 3); this is not an OSM file or it is damaged",
+                 at_line);
+            return;
+        }
         locate_start_tag();
         if (capture_depth_) {
             capture_start_tag(localname, prefix, nb_namespaces, namespaces, nb_attributes, attributes);

@@ -123,7 +123,16 @@ public:
         text(doc_.closing_text, root_closing_indent);
         out_ += "</osm>";
         if (doc_.epilog.empty()) {
-            text(doc_.trailing_text, "\n");
+            // After </osm> only markup and white space may follow, not a character
+            // reference: the white space read there (a CR too) is written as it was.
+            const std::string* trailing = doc_.text(doc_.trailing_text);
+            if (!trailing) {
+                out_ += '\n';
+            } else if (trailing->find_first_not_of(" \t\r\n") == std::string::npos) {
+                out_ += *trailing;
+            } else {
+                throw WriteError("cannot write the text after </osm> as XML: only white space may follow the root element");
+            }
         } else {
             out_ += '\n';
             for (const Extra& extra : doc_.epilog) {

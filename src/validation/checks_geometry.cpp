@@ -59,14 +59,26 @@ void check_areas(Context& c) {
             c.add(std::move(d));
         }
         if (c.on("area.repeated_vertex")) {
+            // The nodes behind the polygon's vertices, in order (as the model builds it:
+            // nodes without a position are left out), so that a repeat names its own two
+            // nodes even when several nodes share one position.
+            std::vector<io::ElementId> vertex_nodes;
+            for (const auto id : area.node_ids)
+                if (graph.node_point(id)) vertex_nodes.push_back(id);
+            const bool nodes_known = vertex_nodes.size() == area.polygon.size();
             for (const std::size_t i : geometry::repeated_consecutive_vertices(area.polygon)) {
                 const LocalPoint p = area.polygon[i];
-                const io::ElementId node = node_at(graph, area, p);
+                const io::ElementId node = nodes_known ? vertex_nodes[i] : node_at(graph, area, p);
+                const io::ElementId next = nodes_known ? vertex_nodes[(i + 1) % vertex_nodes.size()] : node;
                 std::vector<std::string> elements{self};
                 if (node) elements.push_back(node_ref(node));
-                auto d = c.make("area.repeated_vertex", Severity::warning,
-                                c.describe_area(area.index) + " repeats vertex " + (node ? node_ref(node) : "") +
-                                    " twice in a row; the repeat is ignored",
+                if (next && next != node) elements.push_back(node_ref(next));
+                const std::string what =
+                    next != node ? " has " + node_ref(node) + " and " + node_ref(next) +
+                                       " at the same position, one after the other; the repeat is ignored"
+                                 : " repeats vertex " + (node ? node_ref(node) : "") +
+                                       " twice in a row; the repeat is ignored";
+                auto d = c.make("area.repeated_vertex", Severity::warning, c.describe_area(area.index) + what,
                                 std::move(elements), area.line);
                 d.location = Location{p.x, p.y, area.level_text};
                 d.shapes.push_back(point_shape(p));
