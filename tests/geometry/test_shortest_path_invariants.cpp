@@ -121,3 +121,51 @@ TEST_CASE("shortest paths obey the metric invariants", "[geometry][shortest_path
     }
     CHECK(checked > 1000);
 }
+
+TEST_CASE("shortest paths bend only around reflex vertices (bends_at), and a cut corner does not",
+          "[geometry][shortest_path][invariants]") {
+    std::mt19937 rng(13);
+    std::size_t corners = 0, shortcuts = 0;
+    for (int polygon = 0; polygon < 8; ++polygon) {
+        const auto ring = random_star(rng, 16 + 6 * polygon);
+        const PolygonShortestPaths paths(ring);
+        std::vector<Site> sites;
+        for (const auto& s : random_sites(rng, ring, 16))
+            if (paths.locate(s) != PointLocation::outside) sites.push_back(s);
+        for (std::size_t i = 0; i < sites.size(); ++i) {
+            for (std::size_t j = i + 1; j < sites.size(); ++j) {
+                const auto path = paths.shortest_path(sites[i], sites[j]);
+                REQUIRE(path);
+                const auto& p = path->points;
+                // Every inner vertex of a shortest path where it turns: the path bends
+                // around it (a path may also run straight through a vertex).
+                for (std::size_t k = 1; k + 1 < p.size(); ++k) {
+                    const Site before = k == 1 ? sites[i] : Site::point(p[k - 1]);
+                    const Site after = k + 2 == p.size() ? sites[j] : Site::point(p[k + 1]);
+                    const LocalPoint b = before.approximate(), c = after.approximate();
+                    if ((b.x - p[k].x) * (c.y - p[k].y) == (b.y - p[k].y) * (c.x - p[k].x)) {
+                        CHECK_FALSE(paths.bends_at(before, p[k], after));
+                        continue;
+                    }
+                    INFO("polygon " << polygon << " corner (" << p[k].x << ", " << p[k].y << ") from ("
+                                    << before.approximate().x << ", " << before.approximate().y << ") to ("
+                                    << after.approximate().x << ", " << after.approximate().y << ")");
+                    CHECK(paths.bends_at(before, p[k], after));
+                    ++corners;
+                }
+                // A vertex whose two neighbours see each other can be cut: not a bend.
+                for (std::size_t v = 0; v < ring.size(); ++v) {
+                    const LocalPoint u = ring[(v + ring.size() - 1) % ring.size()], w = ring[(v + 1) % ring.size()];
+                    const Site a = Site::midpoint(u, ring[v]), b = Site::midpoint(ring[v], w);
+                    if (paths.visible(a, b) && paths.visible(a, Site::point(ring[v])) &&
+                        paths.visible(Site::point(ring[v]), b)) {
+                        CHECK_FALSE(paths.bends_at(a, ring[v], b));
+                        ++shortcuts;
+                    }
+                }
+            }
+        }
+    }
+    CHECK(corners > 200);
+    CHECK(shortcuts > 100);
+}
