@@ -393,11 +393,28 @@ struct PolygonShortestPaths::Impl {
         std::size_t contacts = 0;
         std::size_t p_edges[4], q_edges[4];
         std::size_t np = 0, nq = 0;
+        // A side test in doubles with a safe error bound settles most edges (strictly on
+        // one side of pq) before the exact predicates. Inputs and site roundings are
+        // within 2⁻⁵⁰·M of the exact points (M: the largest coordinate magnitude); the
+        // determinant then errs by less than 2e-14·M², so 1e-13·M² is safe.
+        const double ux = q.approx.x - p.approx.x, uy = q.approx.y - p.approx.y;
+        const double mpq = std::max({std::abs(p.approx.x), std::abs(p.approx.y), std::abs(q.approx.x),
+                                     std::abs(q.approx.y)});
         // Each edge is seen once; the decision does not depend on the order.
         const bool clear = each_edge_near(p.approx, q.approx, bpq, [&](std::size_t i) {
             if (!edge_boxes[i].overlaps(bpq)) return true;
             const XP& a = R[i];
             const XP& b = R[next(i)];
+            {
+                const double m = std::max({mpq, std::abs(a.approx.x), std::abs(a.approx.y), std::abs(b.approx.x),
+                                           std::abs(b.approx.y)});
+                if (m > 1e-100 && m < 1e100) {
+                    const double bound = 1e-13 * m * m;
+                    const double sa = ux * (a.approx.y - p.approx.y) - uy * (a.approx.x - p.approx.x);
+                    const double sb = ux * (b.approx.y - p.approx.y) - uy * (b.approx.x - p.approx.x);
+                    if ((sa > bound && sb > bound) || (sa < -bound && sb < -bound)) return true;
+                }
+            }
             const auto oa = orient(p, q, a);
             const auto ob = orient(p, q, b);
             if (oa == ob && oa != CGAL::COLLINEAR) return true;  // edge strictly on one side
