@@ -1028,10 +1028,15 @@ std::optional<PolygonPath> PolygonShortestPaths::Impl::one_to_one(const Site& fr
         if (!(through < bound)) continue;  // the direct path wins (or nothing can)
         candidates.push_back({through, k, length, same});
     }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-        return a.through != b.through ? a.through < b.through : a.node < b.node;
-    });
-    for (const auto& c : candidates) {
+    // In (through, node) order, lazily: usually the first one or two are attachable.
+    const auto later = [](const Candidate& a, const Candidate& b) {
+        return a.through != b.through ? a.through > b.through : a.node > b.node;
+    };
+    std::make_heap(candidates.begin(), candidates.end(), later);
+    while (!candidates.empty()) {
+        std::pop_heap(candidates.begin(), candidates.end(), later);
+        const Candidate c = candidates.back();
+        candidates.pop_back();
         const std::size_t v = nodes[c.node];
         if (c.same || (tangent_at(t.point, v) && visible(t.point, R[v]))) {
             t.attachments.push_back({c.node, c.length});

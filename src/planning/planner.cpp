@@ -164,6 +164,12 @@ struct Planner::Impl {
     // where unreachable), and per query the cost from each landmark to the goal. By the
     // triangle inequality d(L, goal) − d(L, v) is a lower bound of d(v, goal), and it is
     // consistent; blocking only raises costs, so it stays a lower bound.
+    // Doors into a leaf with no other usable passage (most rooms): a route through one
+    // must come back out through the area it came from, which is never cheaper than going
+    // on directly (costs inside an area obey the triangle inequality: CostModel), so the
+    // search only enters them to reach the goal.
+    std::vector<char> dead_end;
+    void build_dead_ends();
     std::vector<PassageIndex> landmarks;
     std::vector<double> landmark_cost;
     mutable std::vector<double> landmark_goal;
@@ -278,6 +284,7 @@ void Planner::Impl::build(bool compute_costs) {
     evaluate_model();
     build_graph();
     build_components();
+    build_dead_ends();
     build_landmarks();
     stats.graph_ms = elapsed_ms(t0);
     t0 = std::chrono::steady_clock::now();
@@ -388,6 +395,29 @@ void Planner::Impl::build_graph() {
     stats.edges = edges.size();
     stats.usable_passages = 0;
     for (std::size_t p = 0; p < np; ++p) stats.usable_passages += (edge_begin[p + 1] > edge_begin[p]) ? 1 : 0;
+}
+
+void Planner::Impl::build_dead_ends() {
+    const std::size_t np = graph->passages().size();
+    dead_end.assign(np, 0);
+    if (!options.skip_dead_ends) return;
+    for (const auto& p : graph->passages()) {
+        if (!usable[p.index]) continue;
+        for (const auto* side : {&p.from, &p.to}) {
+            if (!side->resolved()) continue;
+            const AreaIndex b = side->target;
+            const auto* t = table[b];
+            if (!t || !allowed[b] || (p.from.target == p.to.target)) continue;
+            std::size_t open = 0;
+            bool has_p = false;
+            for (std::size_t i = 0; i < t->size(); ++i) {
+                if (!usable[t->passages[i]] || !t->passage_status[i].empty()) continue;
+                ++open;
+                has_p = has_p || t->passages[i] == p.index;
+            }
+            if (open == 1 && has_p) dead_end[p.index] = 1;
+        }
+    }
 }
 
 void Planner::Impl::build_landmarks() {
@@ -907,6 +937,7 @@ std::size_t Planner::Impl::run_search(bool hierarchical) const {
             for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
                 const auto& edge = edges[e];
                 if (blocked[edge.area] || passage_blocked[edge.to]) continue;
+                if (dead_end[edge.to] && goal_stamp[edge.to] != gen) continue;
                 relax(edge.to, gu + edge.cost, {u, Via::edge, e, 0, 0});
             }
             continue;
@@ -920,6 +951,7 @@ std::size_t Planner::Impl::run_search(bool hierarchical) const {
                 for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
                     const auto& edge = edges[e];
                     if (edge.area != side || blocked[edge.area] || passage_blocked[edge.to]) continue;
+                    if (dead_end[edge.to] && goal_stamp[edge.to] != gen) continue;
                     relax(edge.to, gu + edge.cost, {u, Via::edge, e, 0, 0});
                 }
                 continue;
@@ -1327,6 +1359,7 @@ void Planner::refresh_costs() {
     impl_->evaluate_model();
     impl_->build_graph();
     impl_->build_components();
+    impl_->build_dead_ends();
     impl_->build_landmarks();
     if (impl_->options.hierarchy) impl_->build_hierarchy();
 }

@@ -57,8 +57,11 @@ double length_of(const std::vector<LocalPoint>& points) {
 
 /// The shortest path from `from` (whose current shortest path to the old end is `old`,
 /// from.approximate() first) to `to`, by pulling the string: join `to` to the last corner
-/// that sees it, dropping corners the path no longer bends around. nullopt when the last
-/// kept corner does not see `to` (the path needs a new corner): the caller computes it.
+/// that sees it, dropping corners the path no longer bends around. When the last kept
+/// corner u does not see `to` (the path needs a new corner), the exact shortest path from
+/// u to `to` (u's tree is kept between calls: u stays while the crossing moves) is joined
+/// on, provided the path still bends around u. nullopt when neither works (`from` itself
+/// does not see `to`, or u would have to go): the caller computes the path from scratch.
 std::optional<std::vector<LocalPoint>> pull(const geometry::PolygonShortestPaths& polygon, const Site& from,
                                             std::vector<LocalPoint> old, const Site& to) {
     if (old.empty()) return std::nullopt;
@@ -66,7 +69,15 @@ std::optional<std::vector<LocalPoint>> pull(const geometry::PolygonShortestPaths
     while (!old.empty()) {
         const bool at_start = old.size() == 1;
         const Site corner = at_start ? from : Site::point(old.back());
-        if (!polygon.visible(corner, to)) return std::nullopt;
+        if (!polygon.visible(corner, to)) {
+            if (at_start) return std::nullopt;
+            const auto rest = polygon.shortest_path_reusing_source(corner, to);
+            if (!rest || rest->points.size() < 3) return std::nullopt;  // a new corner was needed
+            const Site before = old.size() == 2 ? from : Site::point(old[old.size() - 2]);
+            if (!polygon.bends_at(before, old.back(), Site::point(rest->points[1]))) return std::nullopt;
+            old.insert(old.end(), rest->points.begin() + 1, rest->points.end() - 1);
+            break;
+        }
         if (at_start) break;
         const Site before = old.size() == 2 ? from : Site::point(old[old.size() - 2]);
         if (polygon.bends_at(before, old.back(), to)) break;

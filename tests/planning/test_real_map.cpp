@@ -204,7 +204,7 @@ TEST_CASE("real map: an elevator door out of service, then the other elevator", 
     CHECK(planner.plan(q.start, q.goal).cost == Approx(before.cost).epsilon(1e-12));
 }
 
-TEST_CASE("real map: the ALT landmarks change no cost, only the work", "[planning][real]") {
+TEST_CASE("real map: landmarks and skipped dead-end doors change no cost, only the work", "[planning][real]") {
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto map = test::load_map_file(path);
     const auto& graph = map->graph;
@@ -212,8 +212,9 @@ TEST_CASE("real map: the ALT landmarks change no cost, only the work", "[plannin
     planning::PlannerOptions plain;
     plain.landmarks = 0;
     plain.hierarchy = false;
-    const planning::Planner reference(graph, model, plain);  // Euclidean bound only, flat
-    const planning::Planner planner(graph, model);            // 8 landmarks, hierarchy
+    plain.skip_dead_ends = false;
+    const planning::Planner reference(graph, model, plain);  // Euclidean bound only, flat, every door
+    const planning::Planner planner(graph, model);            // 8 landmarks, hierarchy, dead ends skipped
     const std::size_t n = graph.passages().size();
     std::size_t mismatches = 0, found = 0;
     for (model::PassageIndex a = 0; a < n; a += 3) {

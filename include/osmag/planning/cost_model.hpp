@@ -32,7 +32,12 @@ public:
     virtual std::optional<double> passage_cost(const model::AreaGraph& graph,
                                                PassageIndex passage) const = 0;
     /// Cost of travelling `segment` inside `area`, or nullopt when impossible (a climb the
-    /// robot cannot make). Must be >= lower_bound_per_metre() · 3D length of the segment.
+    /// robot cannot make). Must be >= lower_bound_per_metre() · 3D length of the segment,
+    /// and must obey the triangle inequality inside one area: going from passage u to w via
+    /// a third passage v of the same area is never cheaper (nor possible when u → w is
+    /// not) — true of any cost that grows at least linearly with the lengths and climbs,
+    /// like the built-in profiles. The planner relies on it to skip doors into dead-end
+    /// rooms that hold neither end of the route.
     virtual std::optional<double> segment_cost(const model::AreaGraph& graph, AreaIndex area,
                                                const Segment& segment) const = 0;
     /// Time in seconds of the same segment (reported, not optimised). Default: the cost.

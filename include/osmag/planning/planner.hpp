@@ -110,6 +110,10 @@ struct PlannerOptions {
     /// Dijkstra each; 8 × 8 bytes per passage). 0: the Euclidean bound only. Either way the
     /// search returns the same costs.
     std::size_t landmarks = 8;
+    /// Skip doors into leaves with no other usable passage unless the route ends there
+    /// (CostModel::segment_cost's triangle inequality makes that exact). false: search
+    /// every door (a reference for tests, or a CostModel without that property).
+    bool skip_dead_ends = true;
 };
 
 /// Counts for `osmag plan --stats` and the benchmarks.
