@@ -85,13 +85,14 @@ std::vector<std::pair<PlacePoint, PlacePoint>> reference_queries(const osmag::mo
 void time_queries(benchmark::State& state, const osmag::planning::Planner& planner,
                   const std::vector<std::pair<PlacePoint, PlacePoint>>& queries, osmag::planning::SearchMode mode) {
     std::vector<double> micros;
-    std::size_t found = 0;
+    std::size_t found = 0, expanded = 0;
     for (auto _ : state) {
         for (const auto& [s, g] : queries) {
             const auto t0 = std::chrono::steady_clock::now();
             const auto r = planner.plan(s, g, mode);
             micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
             found += r.found;
+            expanded += r.expanded;
             benchmark::DoNotOptimize(r.cost);
         }
     }
@@ -101,6 +102,7 @@ void time_queries(benchmark::State& state, const osmag::planning::Planner& plann
     state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
     state.counters["found_share"] = static_cast<double>(found) / static_cast<double>(micros.size());
     state.counters["queries"] = static_cast<double>(queries.size());
+    state.counters["expanded_mean"] = static_cast<double>(expanded) / static_cast<double>(micros.size());
 }
 
 /// Planner construction on the real map: traversal costs, passage graph, hierarchy.
@@ -159,7 +161,8 @@ std::size_t peak_rss_kib() {
 }
 
 /// Load + precompute on the generated map of $OSMAG_BENCH_GRID, then hierarchical and flat
-/// queries between random points (mode: 0 hierarchical, 1 flat).
+/// queries between random points (mode: 0 hierarchical, 1 flat, 2 flat without landmarks
+/// and without skipping dead-end doors).
 void BM_PlanGeneratedGrid(benchmark::State& state) {
     const char* path = std::getenv("OSMAG_BENCH_GRID");
     if (!path || !std::filesystem::exists(path))
@@ -168,6 +171,10 @@ void BM_PlanGeneratedGrid(benchmark::State& state) {
     const auto map = load(path);
     osmag::planning::PlannerOptions options;
     options.refine = false;
+    if (state.range(0) == 2) {  // the plain flat search: no landmarks, every door searched
+        options.landmarks = 0;
+        options.skip_dead_ends = false;
+    }
     osmag::planning::Planner planner(map->graph, pedestrian(), options);
     const double precompute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto points = random_points(planner, 200, 5);
@@ -175,10 +182,27 @@ void BM_PlanGeneratedGrid(benchmark::State& state) {
     for (std::size_t k = 0; k + 1 < points.size(); k += 2) queries.push_back({points[k], points[k + 1]});
     time_queries(state, planner, queries,
                  state.range(0) == 0 ? osmag::planning::SearchMode::hierarchical : osmag::planning::SearchMode::flat);
+    // The search alone (no joins, no path): passage to passage between random passages.
+    {
+        const auto n = static_cast<osmag::model::PassageIndex>(map->graph.passages().size());
+        std::mt19937 random(9);
+        std::vector<double> micros;
+        const auto mode =
+            state.range(0) == 0 ? osmag::planning::SearchMode::hierarchical : osmag::planning::SearchMode::flat;
+        for (int k = 0; k < 200; ++k) {
+            const auto a = static_cast<osmag::model::PassageIndex>(random() % n);
+            const auto b = static_cast<osmag::model::PassageIndex>(random() % n);
+            const auto t0 = std::chrono::steady_clock::now();
+            benchmark::DoNotOptimize(planner.passage_to_passage(a, b, mode));
+            micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(micros.begin(), micros.end());
+        state.counters["search_median_us"] = micros[micros.size() / 2];
+    }
     state.counters["areas"] = static_cast<double>(map->graph.areas().size());
     state.counters["load_precompute_s"] = precompute_s;
     state.counters["peak_rss_mib"] = static_cast<double>(peak_rss_kib()) / 1024.0;
 }
-BENCHMARK(BM_PlanGeneratedGrid)->Arg(0)->Arg(1)->ArgName("flat")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PlanGeneratedGrid)->Arg(0)->Arg(1)->Arg(2)->ArgName("flat")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
