@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdarg>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -195,6 +196,7 @@ public:
     }
     ~Parser() {
         if (ctxt_) xmlFreeParserCtxt(ctxt_);
+        if (generic_installed_) xmlSetGenericErrorFunc(saved_generic_context_, saved_generic_);
     }
     Parser(const Parser&) = delete;
     Parser& operator=(const Parser&) = delete;
@@ -264,6 +266,10 @@ private:
     std::size_t total_ = 0;
     std::string tail_;  // the last 64 to 128 bytes of input
     std::optional<ReadError> fatal_;
+    std::string generic_text_;  // libxml2's generic error messages (see on_generic_error)
+    xmlGenericErrorFunc saved_generic_ = nullptr;
+    void* saved_generic_context_ = nullptr;
+    bool generic_installed_ = false;
     std::exception_ptr exception_;
 
     static constexpr int max_element_depth = 256;  // libxml2's own limit for trees
@@ -306,6 +312,20 @@ private:
 
     void check() {
         if (exception_) std::rethrow_exception(exception_);
+        // A byte sequence the declared encoding cannot decode stops libxml2 through its
+        // generic error channel only ("input conversion failed … bytes 0xFF 0xFF …"); what
+        // follows from it (a cut attribute, an unclosed <osm>) would mislead.
+        const auto conversion = generic_text_.find("input conversion failed");
+        if (conversion != std::string::npos) {
+            const auto bytes = generic_text_.find("bytes ", conversion);
+            const auto end = bytes == std::string::npos ? bytes : generic_text_.find('\n', bytes);
+            const std::string encoding = ctxt_ && ctxt_->encoding ? chars(ctxt_->encoding) : "the declared encoding";
+            throw ReadError(source_, fatal_ ? fatal_->line() : line(),
+                            "malformed XML: the text is not valid " + encoding +
+                                (bytes == std::string::npos ? std::string()
+                                                            : " (" + generic_text_.substr(bytes, end - bytes) + ")") +
+                                ", the encoding the file declares; save it as UTF-8, or declare the encoding it is in");
+        }
         if (fatal_) throw *fatal_;
     }
 
@@ -374,6 +394,12 @@ private:
         sax.getEntity = &Parser::no_entity;
         sax.getParameterEntity = &Parser::no_entity;
         sax.resolveEntity = &Parser::no_input;
+        // libxml2 prints messages without a parser context through its (per-thread)
+        // generic error handler: captured while this parser lives, restored afterwards.
+        saved_generic_ = xmlGenericError;
+        saved_generic_context_ = xmlGenericErrorContext;
+        xmlSetGenericErrorFunc(this, &Parser::on_generic_error);
+        generic_installed_ = true;
         ctxt_ = xmlCreatePushParserCtxt(&sax, this, head, static_cast<int>(size), source_.c_str());
         if (!ctxt_) throw std::bad_alloc();
         // No XML_PARSE_NOENT, DTDLOAD, DTDATTR or HUGE: entities stay unexpanded, no DTD is
@@ -394,6 +420,21 @@ private:
         } catch (...) {
             self->exception_ = std::current_exception();
             xmlStopParser(self->ctxt_);
+        }
+    }
+
+    /// libxml2's untyped messages (encoding conversion, I/O) would go to stderr: kept here.
+    static void on_generic_error(void* user, const char* format, ...) {
+        auto* self = static_cast<Parser*>(user);
+        if (!self || self->generic_text_.size() > 1024) return;
+        char text[512];
+        va_list arguments;
+        va_start(arguments, format);
+        std::vsnprintf(text, sizeof text, format, arguments);
+        va_end(arguments);
+        try {
+            self->generic_text_ += text;
+        } catch (...) {
         }
     }
 

@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Runs one libFuzzer harness for a while:   tools/fuzz.sh TARGET SECONDS [libFuzzer args…]
+#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan
+# tools/fuzz.sh --prepare builds all four and the seeds (then OSMAG_FUZZ_PREPARED=1 runs).
+# Builds the harnesses with clang (-fsanitize=fuzzer,address,undefined) into build-fuzz/
+# when needed, makes a seed corpus from the real maps (../shared/data/real, if present),
+# data/*.osm, tests/fixtures/**/*.osm and two small generated maps in build-fuzz/seeds/
+# (scratch: never committed), and fuzzes with the working corpus build-fuzz/corpus/TARGET
+# (kept between runs) and the dictionary tools/fuzz/osmag.dict. One input taking more than
+# 1 s is a hang; RSS over 2 GB is a finding. Findings (crash-*, leak-*, timeout-*, oom-*)
+# are written to build-fuzz/findings/TARGET/ and the script exits non-zero.
+# Environment: OSMAG_FUZZ_TIMEOUT (seconds per input that count as a hang, default 1),
+# OSMAG_FUZZ_BUILD_DIR (default build-fuzz), OSMAG_JOBS (build jobs, default
+# nproc), OSMAG_FUZZ_INVARIANTS=1 (fuzz_plan also checks hierarchical = flat, lengths).
+# Reproduce a finding: build-fuzz/bin/TARGET FILE
+set -euo pipefail
+cd "$(dirname "$0")/.."
+targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan)
+if [ "${1:-}" = "--prepare" ]; then
+  target=--prepare
+elif (($# >= 2)); then
+  target=$1
+  seconds=$2
+  shift 2
+  case "$target" in
+    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan) ;;
+    *) echo "fuzz.sh: unknown target '$target' (${targets[*]})" >&2; exit 2 ;;
+  esac
+else
+  echo "usage: tools/fuzz.sh TARGET SECONDS [libFuzzer arguments...] | tools/fuzz.sh --prepare" >&2
+  exit 2
+fi
+build_dir=${OSMAG_FUZZ_BUILD_DIR:-build-fuzz}
+jobs=${OSMAG_JOBS:-$(nproc)}
+
+# Debug (assertions on) at -O1, but without CGAL's own expensive self-checks (CGAL_NDEBUG:
+# e.g. a validity test of every polygon set in each Boolean operation), which made a
+# campus-sized map take over the 1 s timeout per input.
+prepare() {
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link -fno-sanitize-recover=all -DCGAL_NDEBUG" \
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+    -DOSMAG_SANITIZE=ON -DOSMAG_BUILD_FUZZERS=ON -DOSMAG_BUILD_TESTS=OFF \
+    -DOSMAG_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+if [ "$target" = --prepare ]; then
+  cmake --build "$build_dir" --target "${targets[@]}" osmag-generate -j "$jobs" >/dev/null
+else
+  cmake --build "$build_dir" --target "$target" osmag-generate -j "$jobs" >/dev/null
+fi
+
+# Seed corpus: every map the project knows, flattened to unique names.
+seeds=$build_dir/seeds
+rm -rf "$seeds"
+mkdir -p "$seeds"
+shopt -s nullglob globstar
+for file in data/*.osm tests/fixtures/**/*.osm; do
+  cp "$file" "$seeds/$(echo "$file" | tr '/' '_')"
+done
+# The real maps (865 KB) take longer than the 1 s timeout per input under ASan on a busy
+# machine: slices of them are seeds instead: 8, 24 and 64 consecutive ways from the start
+# and the middle, with the nodes they use and the tagged nodes (the root).
+for file in ../shared/data/real/*.osm; do
+  python3 - "$file" "$seeds/real_$(basename "$file" .osm)" <<'PY'
+import sys
+import xml.etree.ElementTree as ET
+path, prefix = sys.argv[1], sys.argv[2]
+root = ET.parse(path).getroot()
+nodes = [e for e in root if e.tag == "node"]
+ways = [e for e in root if e.tag == "way"]
+for count in (8, 24, 64):
+    for start in (0, len(ways) // 2):
+        chosen = ways[start:start + count]
+        used = {nd.get("ref") for way in chosen for nd in way.iter("nd")}
+        keep = [n for n in nodes if n.get("id") in used or n.find("tag") is not None]
+        out = ET.Element("osm", root.attrib)
+        out.extend(keep + chosen)
+        ET.ElementTree(out).write(f"{prefix}_{start}_{count}.osm", encoding="UTF-8", xml_declaration=True)
+PY
+done
+"$build_dir/bin/osmag-generate" grid --buildings 1 --floors 2 --rooms 1 -o "$seeds/generated_grid_1_2_1.osm" >/dev/null 2>&1
+"$build_dir/bin/osmag-generate" grid --buildings 2 --floors 1 --rooms 2 -o "$seeds/generated_grid_2_1_2.osm" >/dev/null 2>&1
+}
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+# UBSan halts on the first report (a finding); tools/fuzz/ubsan.supp lists CGAL's own.
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1:suppressions=$PWD/tools/fuzz/ubsan.supp}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tools/fuzz/lsan.supp}
+seeds=$build_dir/seeds
+# OSMAG_FUZZ_PREPARED=1: the harnesses and seeds are there (fuzz.sh --prepare ran), so that
+# several targets can run at once without building or rewriting the seeds concurrently.
+if [ "$target" = --prepare ]; then
+  prepare
+  exit 0
+fi
+[ "${OSMAG_FUZZ_PREPARED:-0}" = 1 ] || prepare
+
+corpus=$build_dir/corpus/$target
+findings=$build_dir/findings/$target
+mkdir -p "$corpus" "$findings"
+# Short inputs mutate faster; validate and plan skip large maps anyway (see the harnesses).
+max_len=(-max_len=131072)
+case "$target" in
+  fuzz_validate | fuzz_plan) max_len=(-max_len=65536) ;;
+esac
+set +e
+"$build_dir/bin/$target" "$corpus" "$seeds" -dict=tools/fuzz/osmag.dict \
+  -max_total_time="$seconds" -timeout="${OSMAG_FUZZ_TIMEOUT:-1}" -rss_limit_mb=2048 -print_final_stats=1 \
+  -artifact_prefix="$findings/" "${max_len[@]}" "$@"
+status=$?
+set -e
+if ((status != 0)); then
+  echo "fuzz.sh: $target found a problem (exit $status); inputs in $findings/" >&2
+fi
+exit $status

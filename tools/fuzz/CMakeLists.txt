@@ -1,0 +1,17 @@
+# libFuzzer harnesses (OSMAG_BUILD_FUZZERS=ON, clang only). Built by tools/fuzz.sh with
+# CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" and OSMAG_SANITIZE=ON, so that the library
+# code is instrumented for coverage and ASan + UBSan; each harness links libFuzzer's main.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "OSMAG_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+set(OSMAG_FUZZ_LIBS_fuzz_reader osmag_io)
+set(OSMAG_FUZZ_LIBS_fuzz_model osmag_model)
+set(OSMAG_FUZZ_LIBS_fuzz_validate osmag_validation)
+set(OSMAG_FUZZ_LIBS_fuzz_plan osmag_planning)
+foreach(harness fuzz_reader fuzz_model fuzz_validate fuzz_plan)
+  add_executable(${harness} ${CMAKE_CURRENT_SOURCE_DIR}/${harness}.cpp)
+  target_link_libraries(${harness} PRIVATE ${OSMAG_FUZZ_LIBS_${harness}} osmag_warnings)
+  target_compile_options(${harness} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
+endforeach()
