@@ -7,7 +7,11 @@
 // Fatal (ReadError "file:line: problem"): the file cannot be opened or read, is empty,
 // is not well-formed XML (libxml2's message, e.g. "malformed XML: Opening and ending tag
 // mismatch: node line 3 and way"), is truncated ("truncated: the file ends before
-// </osm>"), has a DOCTYPE or entity declaration, or its root element is not <osm>.
+// </osm>"), has a DOCTYPE or entity declaration, or its root element is not <osm>;
+// elements nested more than 256 levels ("too deep: …"; libxml2 has no depth limit in SAX
+// mode, and OSM XML needs 3); bytes the declared encoding cannot decode ("malformed XML:
+// the text is not valid ENC (bytes …)"). libxml2's generic messages are captured too, so
+// nothing is printed.
 //
 // Not fatal (ReadResult::diagnostics, each with file, line and elements):
 // - osm.bad_coordinate (error): lat / lon missing, not a number, not finite, or outside

@@ -4,7 +4,8 @@
 // elements as "<node … />", comments "<!--text-->" in their place. Values are escaped as
 // JOSM does (& < > ' " and tab, newline, carriage return as numeric references); text
 // that XML 1.0 cannot hold at all (other control characters, invalid UTF-8, "--" in a
-// comment) is a WriteError rather than a file no parser reads.
+// comment) is a WriteError rather than a file no parser reads. The white space after
+// </osm> is written as read (a carriage return too); other text there is a WriteError.
 //
 // A document read from a file is written back byte for byte while unchanged (both real
 // maps are): the text between elements and unusual start tags are kept (Document::texts,
