@@ -72,4 +72,31 @@ std::string format_diagnostic(const Diagnostic& d, const std::string& fallback_f
     return s.str();
 }
 
+std::array<double, 3> parse_place(const std::string& text, const std::string& option, const model::AreaGraph& graph,
+                                  bool latlon) {
+    const char* expected = latlon ? "expected LAT,LON,LEVEL: " : "expected X,Y,LEVEL: ";
+    std::array<double, 3> values{};
+    std::stringstream in(text);
+    std::string item;
+    std::size_t k = 0;
+    while (std::getline(in, item, ',')) {
+        if (k == 3) throw CLI::ValidationError(option, expected + text);
+        std::size_t used = 0;
+        try {
+            values[k] = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(values[k]))
+            throw CLI::ValidationError(option, "not a number: '" + item + "'");
+        ++k;
+    }
+    if (k != 3) throw CLI::ValidationError(option, expected + text);
+    if (!latlon) return values;
+    if (std::abs(values[0]) > 90 || std::abs(values[1]) > 180)
+        throw CLI::ValidationError(option, "latitude or longitude out of range");
+    const auto p = graph.frame().to_local(values[0], values[1]);
+    return {p.x, p.y, values[2]};
+}
+
 }  // namespace osmag::cli

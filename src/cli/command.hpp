@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -58,6 +59,13 @@ struct OutputOptions {
 void add_output_options(CLI::App& app, OutputOptions& options);
 /// Writes `content` to the chosen output. Throws io::WriteError.
 void write_output(const OutputOptions& options, const std::string& content);
+
+/// A place given on the command line: "X,Y,LEVEL" in the local frame (metres), or with
+/// `latlon` "LAT,LON,LEVEL" (WGS84) converted through the map's frame. Returns x, y,
+/// level. Throws CLI::ValidationError naming `option` (not three finite numbers, latitude
+/// or longitude out of range).
+std::array<double, 3> parse_place(const std::string& text, const std::string& option, const model::AreaGraph& graph,
+                                  bool latlon);
 
 /// "MAP:LINE: severity code: message (way/-1, node/-2)".
 std::string format_diagnostic(const Diagnostic& diagnostic, const std::string& fallback_file);

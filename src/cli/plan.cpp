@@ -28,28 +28,6 @@ struct PlanOptions {
     bool no_refine = false;
 };
 
-/// "A,B,C" → three numbers. Throws CLI::ValidationError.
-std::array<double, 3> parse_triple(const std::string& text, const std::string& option) {
-    std::array<double, 3> values{};
-    std::stringstream in(text);
-    std::string item;
-    std::size_t k = 0;
-    while (std::getline(in, item, ',')) {
-        if (k == 3) throw CLI::ValidationError(option, "expected three comma-separated numbers: " + text);
-        std::size_t used = 0;
-        try {
-            values[k] = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(values[k]))
-            throw CLI::ValidationError(option, "not a number: '" + item + "'");
-        ++k;
-    }
-    if (k != 3) throw CLI::ValidationError(option, "expected three comma-separated numbers: " + text);
-    return values;
-}
-
 nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& graph) {
     nlohmann::json j;
     j["found"] = r.found;
@@ -260,15 +238,8 @@ int run(const PlanOptions& options) {
     if (!options.queries.empty()) return run_queries(options, *map, planner, mode);
 
     const auto point = [&](const std::string& local, const std::string& latlon, const char* name) {
-        if (!local.empty()) {
-            const auto v = parse_triple(local, name);
-            return planning::PlacePoint{v[0], v[1], v[2]};
-        }
-        const auto v = parse_triple(latlon, name);
-        if (std::abs(v[0]) > 90 || std::abs(v[1]) > 180)
-            throw CLI::ValidationError(name, "latitude or longitude out of range");
-        const auto p = map->graph.frame().to_local(v[0], v[1]);
-        return planning::PlacePoint{p.x, p.y, v[2]};
+        const auto v = parse_place(local.empty() ? latlon : local, name, map->graph, local.empty());
+        return planning::PlacePoint{v[0], v[1], v[2]};
     };
     const auto start = point(options.from, options.from_latlon, "--from");
     const auto goal = point(options.to, options.to_latlon, "--to");

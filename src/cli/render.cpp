@@ -39,28 +39,6 @@ struct RenderOptions {
     std::string format;
 };
 
-/// "X,Y,LEVEL" → a place. Throws CLI::ValidationError.
-planning::PlacePoint parse_place(const std::string& text, const std::string& option) {
-    double v[3];
-    std::stringstream in(text);
-    std::string item;
-    std::size_t k = 0;
-    while (std::getline(in, item, ',')) {
-        if (k == 3) throw CLI::ValidationError(option, "expected X,Y,LEVEL: " + text);
-        std::size_t used = 0;
-        try {
-            v[k] = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(v[k]))
-            throw CLI::ValidationError(option, "not a number: '" + item + "'");
-        ++k;
-    }
-    if (k != 3) throw CLI::ValidationError(option, "expected X,Y,LEVEL: " + text);
-    return {v[0], v[1], v[2]};
-}
-
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -116,12 +94,8 @@ int run(const RenderOptions& options) {
     if (has_start) {
         // Local X,Y,LEVEL as given, or LAT,LON,LEVEL through the map's frame (as osmag plan).
         const auto place = [&](const std::string& local, const std::string& latlon, const char* name) {
-            if (!local.empty()) return parse_place(local, name);
-            const auto p = parse_place(latlon, name);
-            if (std::abs(p.x) > 90 || std::abs(p.y) > 180)
-                throw CLI::ValidationError(name, "latitude or longitude out of range");
-            const auto local_point = map->graph.frame().to_local(p.x, p.y);
-            return planning::PlacePoint{local_point.x, local_point.y, p.level};
+            const auto v = parse_place(local.empty() ? latlon : local, name, map->graph, local.empty());
+            return planning::PlacePoint{v[0], v[1], v[2]};
         };
         const auto start = place(options.from, options.from_latlon, "--from");
         const auto goal = place(options.to, options.to_latlon, "--to");
