@@ -47,25 +47,7 @@ ReadError read_string_error(const std::string& xml) {
     throw;  // not reached
 }
 
-/// Runs `body` with stderr redirected to a file and returns what was written to it.
-template <typename Body>
-std::string stderr_of(Body&& body) {
-    const std::string path = osmag::test::temp_dir() + "/stderr";
-    const int saved = ::dup(2);
-    const int file = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    ::dup2(file, 2);
-    ::close(file);
-    try {
-        body();
-    } catch (...) {
-        ::dup2(saved, 2);
-        ::close(saved);
-        throw;
-    }
-    ::dup2(saved, 2);
-    ::close(saved);
-    return osmag::test::read_text(path);
-}
+using osmag::test::stderr_of;
 
 std::string nested(int depth, const std::string& inner = "") {
     std::string text;

@@ -154,23 +154,7 @@ TEST_CASE("adversarial model: a 50000-deep parent chain and a 50000-area cycle b
 
 TEST_CASE("adversarial model: a 1-million-node polygon builds in bounded time", "[model][adversarial][large]") {
     constexpr int n = sanitized ? 200'000 : 1'000'000;
-    std::string xml = header;
-    xml.reserve(static_cast<std::size_t>(n) * 90);
-    const double lat0 = 31.0, lon0 = 121.0, radius_deg = 0.001;
-    char line[128];
-    for (int i = 0; i < n; ++i) {
-        const double angle = 2 * M_PI * i / n;
-        std::snprintf(line, sizeof line, "  <node id='%d' lat='%.15f' lon='%.15f' />\n", -2 - i,
-                      lat0 + radius_deg * std::sin(angle), lon0 + radius_deg * std::cos(angle));
-        xml += line;
-    }
-    xml += "  <way id='-1'>\n";
-    for (int i = 0; i <= n; ++i) {
-        std::snprintf(line, sizeof line, "    <nd ref='%d' />\n", -2 - (i % n));
-        xml += line;
-    }
-    xml += "    <tag k='osmAG:type' v='area' />\n    <tag k='osmAG:areaType' v='room' />\n"
-           "    <tag k='level' v='1' />\n  </way>\n</osm>\n";
+    const std::string xml = test::regular_polygon_room_xml(n, 31.0, 121.0, 0.001);
     const auto start = std::chrono::steady_clock::now();
     const auto map = model::Map::from_string(xml, "million.osm");
     const double seconds = seconds_since(start);

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -81,6 +83,45 @@ CliResult run_cli(const std::vector<std::string>& args) {
     result.err = read_text(err_path);
     fs::remove_all(dir);
     return result;
+}
+
+std::string stderr_of(const std::function<void()>& body) {
+    const std::string path = temp_dir() + "/stderr";
+    const int saved = ::dup(2);
+    const int file = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ::dup2(file, 2);
+    ::close(file);
+    try {
+        body();
+    } catch (...) {
+        ::dup2(saved, 2);
+        ::close(saved);
+        throw;
+    }
+    ::dup2(saved, 2);
+    ::close(saved);
+    return read_text(path);
+}
+
+std::string regular_polygon_room_xml(int vertices, double lat0, double lon0, double radius_deg) {
+    std::string xml = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6'>\n"
+                      "  <node id='-1' lat='31' lon='121'>\n    <tag k='name' v='root' />\n  </node>\n";
+    xml.reserve(static_cast<std::size_t>(vertices) * 90);
+    char line[128];
+    for (int i = 0; i < vertices; ++i) {
+        const double angle = 2 * M_PI * i / vertices;
+        std::snprintf(line, sizeof line, "  <node id='%d' lat='%.15f' lon='%.15f' />\n", -2 - i,
+                      lat0 + radius_deg * std::sin(angle), lon0 + radius_deg * std::cos(angle));
+        xml += line;
+    }
+    xml += "  <way id='-1'>\n";
+    for (int i = 0; i <= vertices; ++i) {
+        std::snprintf(line, sizeof line, "    <nd ref='%d' />\n", -2 - (i % vertices));
+        xml += line;
+    }
+    xml += "    <tag k='osmAG:type' v='area' />\n    <tag k='osmAG:areaType' v='room' />\n"
+           "    <tag k='level' v='1' />\n  </way>\n</osm>\n";
+    return xml;
 }
 
 }  // namespace osmag::test

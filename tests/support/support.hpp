@@ -1,6 +1,7 @@
 // Test support shared by every test program: where the data lives, running the CLI.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,12 @@ std::string fixture(const std::string& file_name);
 std::string temp_dir();
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
+/// Runs `body` with stderr (file descriptor 2) redirected to a file and returns what was
+/// written to it; an exception from `body` is passed on after stderr is restored.
+std::string stderr_of(const std::function<void()>& body);
+/// An OSM map with a root node at (31, 121) and one room (level 1) whose ring is a regular
+/// polygon of `vertices` nodes around (lat0, lon0), radius_deg in degrees.
+std::string regular_polygon_room_xml(int vertices, double lat0, double lon0, double radius_deg);
 
 struct CliResult {
     int exit_code = -1;

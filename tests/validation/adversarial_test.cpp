@@ -191,23 +191,7 @@ TEST_CASE("adversarial validation: a 1-million-vertex room validates in bounded 
 #else
     constexpr int n = 1'000'000;
 #endif
-    std::string xml = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6'>\n"
-                      "  <node id='-1' lat='31' lon='121'>\n    <tag k='name' v='root' />\n  </node>\n";
-    xml.reserve(static_cast<std::size_t>(n) * 80);
-    char line[128];
-    for (int i = 0; i < n; ++i) {
-        const double angle = 2 * M_PI * i / n;
-        std::snprintf(line, sizeof line, "  <node id='%d' lat='%.15f' lon='%.15f' />\n", -2 - i,
-                      31.0 + 0.001 * std::sin(angle), 121.0 + 0.001 * std::cos(angle));
-        xml += line;
-    }
-    xml += "  <way id='-1'>\n";
-    for (int i = 0; i <= n; ++i) {
-        std::snprintf(line, sizeof line, "    <nd ref='%d' />\n", -2 - (i % n));
-        xml += line;
-    }
-    xml += "    <tag k='osmAG:type' v='area' />\n    <tag k='osmAG:areaType' v='room' />\n"
-           "    <tag k='level' v='1' />\n  </way>\n</osm>\n";
+    const std::string xml = test::regular_polygon_room_xml(n, 31.0, 121.0, 0.001);
     const auto start = std::chrono::steady_clock::now();
     const auto v = validate_text(xml);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

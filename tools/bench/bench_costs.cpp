@@ -7,29 +7,14 @@
 #include <memory>
 #include <string>
 
+#include "bench_support.hpp"
 #include "osmag/costs/traversal_costs.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 
 namespace {
 
-struct RealMap {
-    osmag::io::Document document;
-    osmag::Diagnostics diagnostics;
-    osmag::model::AreaGraph graph;
-};
-
-std::unique_ptr<RealMap> load_real_map(benchmark::State& state) {
-    const std::string path = std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm";
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError(("real map not found: " + path).c_str());
-        return nullptr;
-    }
-    auto read = osmag::io::read_file(path);
-    auto map = std::unique_ptr<RealMap>(new RealMap{std::move(read.document), std::move(read.diagnostics), {}});
-    map->graph = osmag::model::AreaGraph::build(map->document, map->diagnostics);
-    return map;
-}
+using osmag::bench::load_real_map;
 
 /// TraversalCosts::compute on the real map: 261 leaves, 1825 passage pairs, with paths.
 void BM_AllTraversalCostsRealMap(benchmark::State& state) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "bench_support.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/model/map.hpp"
@@ -14,15 +15,7 @@
 
 namespace {
 
-/// The real map with its model, or nullptr after marking the benchmark skipped.
-std::unique_ptr<osmag::model::Map> load_real_map(benchmark::State& state) {
-    const std::string path = std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm";
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError(("real map not found: " + path).c_str());
-        return nullptr;
-    }
-    return osmag::model::Map::load(path);
-}
+using osmag::bench::load_real_map;
 
 /// passages::analyse on the real map (graph built once, outside the loop).
 void BM_SharedBoundariesRealMap(benchmark::State& state) {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "bench_support.hpp"
 #include "osmag/model/map.hpp"
 #include "osmag/render/geojson_export.hpp"
 #include "osmag/render/picture.hpp"
@@ -14,14 +15,7 @@
 
 namespace {
 
-std::unique_ptr<osmag::model::Map> load_real_map(benchmark::State& state) {
-    const std::string path = std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm";
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError(("real map not found: " + path).c_str());
-        return nullptr;
-    }
-    return osmag::model::Map::load(path);
-}
+using osmag::bench::load_real_map;
 
 osmag::render::PictureOptions floor_options(double level) {
     osmag::render::PictureOptions options;

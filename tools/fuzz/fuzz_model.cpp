@@ -11,12 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto input = osmag::fuzz::split_input(data, size);
-    std::unique_ptr<osmag::model::Map> map;
-    try {
-        map = osmag::model::Map::from_string(input.xml, "fuzz.osm");
-    } catch (const osmag::io::ReadError&) {
-        return 0;
-    }
+    const auto map = osmag::fuzz::load_map(input.xml);
+    if (!map) return 0;
     const auto& graph = map->graph;
     // Structural invariants every consumer relies on.
     for (const auto& area : graph.areas()) {

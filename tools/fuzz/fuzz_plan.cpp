@@ -90,12 +90,8 @@ PlacePoint query_point(const osmag::model::AreaGraph& graph, QueryBytes& bytes) 
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto input = osmag::fuzz::split_input(data, size);
-    std::unique_ptr<osmag::model::Map> map;
-    try {
-        map = osmag::model::Map::from_string(input.xml, "fuzz.osm");
-    } catch (const osmag::io::ReadError&) {
-        return 0;
-    }
+    const auto map = osmag::fuzz::load_map(input.xml);
+    if (!map) return 0;
     const auto& graph = map->graph;
     // Precomputing costs and the hierarchy of a real map takes seconds under ASan: the
     // fuzzer learns more from many small maps (the real maps are planned in the tests).

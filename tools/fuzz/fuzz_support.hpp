@@ -7,7 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <string>
 #include <string_view>
+
+#include "osmag/io/reader.hpp"
+#include "osmag/model/map.hpp"
 
 namespace osmag::fuzz {
 
@@ -20,6 +25,16 @@ struct SplitInput {
     const std::uint8_t* query = nullptr;
     std::size_t query_size = 0;
 };
+
+/// The map of an input, or nullptr when it does not read (a ReadError is a clean answer,
+/// not a finding). Only harnesses that link osmag_model call it.
+inline std::unique_ptr<model::Map> load_map(std::string_view xml) {
+    try {
+        return model::Map::from_string(xml, "fuzz.osm");
+    } catch (const io::ReadError&) {
+        return nullptr;
+    }
+}
 
 inline SplitInput split_input(const std::uint8_t* data, std::size_t size) {
     SplitInput split;

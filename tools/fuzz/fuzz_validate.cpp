@@ -11,12 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto input = osmag::fuzz::split_input(data, size);
-    std::unique_ptr<osmag::model::Map> map;
-    try {
-        map = osmag::model::Map::from_string(input.xml, "fuzz.osm");
-    } catch (const osmag::io::ReadError&) {
-        return 0;
-    }
+    const auto map = osmag::fuzz::load_map(input.xml);
+    if (!map) return 0;
     // Large maps (the real ones) validate in well over the 1 s per input under ASan and
     // teach the fuzzer nothing a small map does not: the geometry of a few areas is what
     // is being fuzzed. The real maps are validated by the test suite.
