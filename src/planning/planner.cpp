@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "osmag/geometry/funnel.hpp"
 #include "osmag/geometry/polygon.hpp"
 #include "osmag/geometry/shortest_path.hpp"
 #include "refine.hpp"
@@ -213,6 +215,10 @@ struct Planner::Impl {
         }
     };
     mutable std::vector<QueueItem> queue;
+    // Convex cells of the free-space leaves, for refinement (built with the planner).
+    mutable std::vector<std::unique_ptr<geometry::ConvexCells>> cell_tables;
+    mutable std::vector<char> cells_built;
+    const geometry::ConvexCells* convex_cells(AreaIndex area) const;
     mutable LocalPoint target;
     mutable double target_z = 0.0;
     std::uint32_t begin_search(LocalPoint goal_xy, double goal_z) const;
@@ -290,6 +296,13 @@ void Planner::Impl::build(bool compute_costs) {
     t0 = std::chrono::steady_clock::now();
     if (options.hierarchy) build_hierarchy();
     stats.hierarchy_ms = elapsed_ms(t0);
+    // Refinement's cell_tables up front, so that no query pays for them.
+    t0 = std::chrono::steady_clock::now();
+    cells_built.clear();
+    if (options.refine && model->radius_m() == 0.0)
+        for (AreaIndex a = 0; a < na; ++a)
+            if (table[a]) stats.cell_areas += convex_cells(a) != nullptr;
+    stats.cells_ms = elapsed_ms(t0);
 
     g.assign(np + 1, infinity);
     stamp.assign(np + 1, 0);
@@ -1200,7 +1213,9 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     result.climbed_m = climbed;
     result.unrefined_length_m = length;
     if (options.refine && legs.size() > 1 && model->radius_m() == 0.0)
-        refine_corridor(*graph, legs, [this](AreaIndex a) { return costs.free_space(a); });
+        refine_corridor(
+            *graph, legs, [this](AreaIndex a) { return costs.free_space(a); },
+            [this](AreaIndex a) { return convex_cells(a); }, &result.refinement);
     double time = 0.0;
     for (const auto& leg : legs) {
         time += model->segment_time(*graph, leg.area, {length_2d(leg.points), leg.z_exit - leg.z_enter});
@@ -1224,6 +1239,27 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     result.length_m = path_length;
     result.legs = std::move(legs);
     return result;
+}
+
+const geometry::ConvexCells* Planner::Impl::convex_cells(AreaIndex area) const {
+    if (cells_built.size() != graph->areas().size()) {
+        cells_built.assign(graph->areas().size(), 0);
+        cell_tables.clear();
+        cell_tables.resize(graph->areas().size());
+    }
+    if (!cells_built[area]) {
+        cells_built[area] = 1;
+        const auto* polygon = costs.free_space(area);
+        if (polygon && polygon->valid() && polygon->is_simple() && table[area]) {
+            // The passages' nodes stay vertices, so that a door is one edge.
+            std::vector<LocalPoint> keep;
+            for (const PassageIndex p : table[area]->passages)
+                for (const auto& point : graph->passage(p).points) keep.push_back(point);
+            auto t = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
+            if (t->valid()) cell_tables[area] = std::move(t);
+        }
+    }
+    return cell_tables[area].get();
 }
 
 // --- Public API ------------------------------------------------------------------------------

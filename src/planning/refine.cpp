@@ -1,5 +1,9 @@
-// Path refinement: coordinate descent over the crossing parameters of the corridor.
+// Path refinement. The main method pulls a string through the corridor's convex cells (the
+// funnel algorithm, geometry/funnel.hpp); a coordinate descent over the crossing
+// parameters is the fallback for corridors the funnel cannot take (an area without
+// convex cells, a passage that is not one straight stretch of both walls).
 //
+// The descent:
 // Simple polygons are CAT(0): the geodesic distance between points moving on two segments
 // is jointly convex, so the corridor length is convex in the crossing parameters and a
 // one-dimensional minimisation per passage, repeated, converges. For one passage ab with
@@ -94,9 +98,8 @@ Site site_at(LocalPoint a, LocalPoint b, double t) {
     return Site::on_segment(a, b, t);
 }
 
-}  // namespace
-
-std::size_t refine_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, const FreeSpaceOf& free_space) {
+/// The coordinate descent (the fallback where the funnel cannot serve).
+std::size_t descend_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, const FreeSpaceOf& free_space) {
     const std::size_t k = legs.size();
     if (k < 2) return 0;
     struct Crossing {
@@ -256,6 +259,253 @@ std::size_t refine_corridor(const model::AreaGraph& graph, std::vector<Leg>& leg
     for (std::size_t m = 0; m < k; ++m)
         if (changed[m] || changed[m + 1]) legs[m].points = std::move(points[m]);
     return moved;
+}
+
+}  // namespace
+
+namespace {
+
+using geometry::FunnelPath;
+using geometry::Portal;
+using geometry::ConvexCells;
+
+bool same_point(LocalPoint a, LocalPoint b) { return a.x == b.x && a.y == b.y; }
+
+/// One corridor crossing as the funnel sees it.
+struct Crossing {
+    enum Kind { fixed, glued, fold } kind = fixed;
+    LocalPoint a, b;  ///< the passage's nodes (glued and fold)
+    ConvexCells::BoundaryEdge out, in;  ///< the passage in the area before / after
+    Site site;  ///< fold: the current crossing point
+};
+
+/// A run of legs first..last between fixed or fold crossings, pulled as one string.
+struct Run {
+    std::size_t first = 0, last = 0;
+    std::vector<std::vector<LocalPoint>> points;  ///< per leg
+    std::vector<Site> sites;  ///< the glued crossings first+1..last
+    double length = 0;
+    LocalPoint after_start, before_end;  ///< the corners next to the run's ends
+};
+
+void push_distinct(std::vector<LocalPoint>& points, LocalPoint p) {
+    if (points.empty() || !same_point(points.back(), p)) points.push_back(p);
+}
+
+class Funnel {
+public:
+    Funnel(const std::vector<Leg>& legs, std::vector<const ConvexCells*> cell_tables,
+           std::vector<Crossing> crossings)
+        : legs_(legs), tri_(std::move(cell_tables)), crossings_(std::move(crossings)) {}
+
+    Site start_of(std::size_t first) const {
+        if (first == 0) return legs_.front().enter_site;
+        return crossings_[first].kind == Crossing::fold ? crossings_[first].site : legs_[first].enter_site;
+    }
+    Site end_of(std::size_t last) const {
+        if (last + 1 == legs_.size()) return legs_.back().exit_site;
+        return crossings_[last + 1].kind == Crossing::fold ? crossings_[last + 1].site : legs_[last].exit_site;
+    }
+
+    /// Pulls the string through legs first..last; nullopt when the funnel cannot decide it.
+    std::optional<Run> pull(std::size_t first, std::size_t last) {
+        const Site start = start_of(first), goal = end_of(last);
+        std::optional<std::uint32_t> from, to;
+        if (first > 0 && crossings_[first].kind == Crossing::fold) from = crossings_[first].in.cell;
+        else from = tri_[first]->locate(start);
+        if (last + 1 < legs_.size() && crossings_[last + 1].kind == Crossing::fold) to = crossings_[last + 1].out.cell;
+        else to = tri_[last]->locate(goal);
+        if (!from || !to) return std::nullopt;
+        portals_.clear();
+        wanted_.clear();
+        for (std::size_t m = first; m <= last; ++m) {
+            const std::uint32_t enter = m == first ? *from : crossings_[m].in.cell;
+            const std::uint32_t exit = m == last ? *to : crossings_[m + 1].out.cell;
+            tri_[m]->append_portals(enter, exit, portals_);
+            if (m < last) {
+                wanted_.push_back(portals_.size());
+                portals_.push_back(crossings_[m + 1].out.leaving);
+            }
+        }
+        auto path = geometry::pull_string(start, portals_, goal, wanted_);
+        if (!path) return std::nullopt;
+        Run run;
+        run.first = first;
+        run.last = last;
+        run.points.resize(last - first + 1);
+        const auto& corners = path->corners;
+        std::size_t c = 1;  // the next corner to place
+        Site enter = start;
+        for (std::size_t m = first; m <= last; ++m) {
+            auto& points = run.points[m - first];
+            push_distinct(points, enter.approximate());
+            const std::size_t bound = m < last ? wanted_[m - first] + 1 : portals_.size() + 1;
+            while (c + 1 < corners.size() && corners[c].portal < bound) push_distinct(points, corners[c++].site.approximate());
+            Site exit = goal;
+            if (m < last) {
+                const auto& crossing = path->crossings[m - first];
+                const Portal& portal = portals_[wanted_[m - first]];
+                exit = crossing.s == 0.0   ? Site::point(portal.left)
+                       : crossing.s == 1.0 ? Site::point(portal.right)
+                                           : Site::on_segment(portal.left, portal.right, crossing.s);
+                run.sites.push_back(exit);
+            }
+            push_distinct(points, exit.approximate());
+            if (points.size() == 1) points.push_back(points.front());  // a leg of zero length
+            run.length += length_of(points);
+            enter = exit;
+        }
+        run.after_start = corners.size() > 2 ? corners[1].site.approximate() : goal.approximate();
+        run.before_end = corners.size() > 2 ? corners[corners.size() - 2].site.approximate() : start.approximate();
+        return run;
+    }
+
+    std::vector<Crossing>& crossings() { return crossings_; }
+
+private:
+    const std::vector<Leg>& legs_;
+    std::vector<const ConvexCells*> tri_;
+    std::vector<Crossing> crossings_;
+    std::vector<Portal> portals_;
+    std::vector<std::size_t> wanted_;
+};
+
+/// The funnel over the whole corridor; false (legs untouched) when it cannot take it.
+bool funnel_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, const ConvexCellsOf& cells_of,
+                     std::size_t& moved) {
+    const std::size_t k = legs.size();
+    std::vector<const ConvexCells*> tri(k);
+    for (std::size_t m = 0; m < k; ++m) {
+        tri[m] = cells_of(legs[m].area);
+        if (!tri[m] || !tri[m]->valid()) return false;
+    }
+    std::vector<Crossing> crossings(k);
+    for (std::size_t m = 1; m < k; ++m) {
+        const auto& p = graph.passage(legs[m].enter);
+        const Site& enter = legs[m].enter_site;
+        const Site& exit = legs[m - 1].exit_site;
+        auto& c = crossings[m];
+        const bool movable = p.points.size() == 2 && !same_point(p.points[0], p.points[1]) &&
+                             same_point(enter.a, p.points[0]) && same_point(enter.b, p.points[1]) &&
+                             same_point(exit.a, enter.a) && same_point(exit.b, enter.b) && exit.t == enter.t;
+        if (!movable) continue;  // fixed: a snapped or multi-node crossing stays where the costs put it
+        const auto out = tri[m - 1]->boundary_edge(p.points[0], p.points[1]);
+        const auto in = tri[m]->boundary_edge(p.points[0], p.points[1]);
+        if (!out || !in) return false;  // not one straight stretch of both walls: the descent moves it
+        c.a = p.points[0];
+        c.b = p.points[1];
+        c.out = *out;
+        c.in = *in;
+        const Portal entering = in->entering();
+        if (same_point(out->leaving.left, entering.left) && same_point(out->leaving.right, entering.right)) {
+            c.kind = Crossing::glued;
+        } else {
+            // Both areas on one side of the passage (an inter-floor passage between two
+            // wells drawn one above the other): the path reflects there.
+            c.kind = Crossing::fold;
+            c.site = enter;
+        }
+    }
+    // A leg that leaves its area through the edge it came in by (two passages on one
+    // segment, as the doors of a lift well on two floors) turns back inside one cell:
+    // the sleeve folds there too.
+    for (std::size_t m = 1; m + 1 < k; ++m) {
+        const auto& in = crossings[m];
+        auto& out = crossings[m + 1];
+        if (in.kind == Crossing::fixed || out.kind != Crossing::glued) continue;
+        const Portal& p = in.in.leaving;
+        const Portal& q = out.out.leaving;
+        const bool same_edge = (same_point(p.left, q.left) && same_point(p.right, q.right)) ||
+                               (same_point(p.left, q.right) && same_point(p.right, q.left));
+        if (same_edge) {
+            out.kind = Crossing::fold;
+            out.site = legs[m + 1].enter_site;
+        }
+    }
+    Funnel funnel(legs, tri, crossings);
+    // Runs between fixed and fold crossings.
+    std::vector<std::pair<std::size_t, std::size_t>> bounds;
+    for (std::size_t m = 0; m < k;) {
+        std::size_t e = m;
+        while (e + 1 < k && funnel.crossings()[e + 1].kind == Crossing::glued) ++e;
+        bounds.push_back({m, e});
+        m = e + 1;
+    }
+    std::vector<Run> runs;
+    for (const auto& [first, last] : bounds) {
+        auto run = funnel.pull(first, last);
+        if (!run) return false;
+        runs.push_back(std::move(*run));
+    }
+    // Fold crossings: the one-dimensional descent of the old method, with exact runs around.
+    std::vector<bool> fold_moved(k, false);
+    for (int sweep = 0; sweep < 16; ++sweep) {
+        bool improved = false;
+        for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+            const std::size_t m = runs[r + 1].first;
+            auto& c = funnel.crossings()[m];
+            if (c.kind != Crossing::fold) continue;
+            for (int step = 0; step < 6; ++step) {
+                const double t = best_parameter(c.a, c.b, runs[r].before_end, runs[r + 1].after_start);
+                const Site candidate = site_at(c.a, c.b, t);
+                const Site old_site = c.site;
+                if (candidate.a == old_site.a && candidate.b == old_site.b && std::abs(candidate.t - old_site.t) <= 1e-12)
+                    break;
+                c.site = candidate;
+                auto before = funnel.pull(runs[r].first, runs[r].last);
+                auto after = funnel.pull(runs[r + 1].first, runs[r + 1].last);
+                const double current = runs[r].length + runs[r + 1].length;
+                if (!before || !after || !(before->length + after->length < current - 1e-12 * std::max(1.0, current))) {
+                    c.site = old_site;
+                    break;
+                }
+                runs[r] = std::move(*before);
+                runs[r + 1] = std::move(*after);
+                fold_moved[m] = true;
+                improved = true;
+            }
+        }
+        if (!improved) break;
+    }
+    // Never longer than the legs as they came (the funnel is exact, so this only guards).
+    double before = 0, after = 0;
+    for (const auto& leg : legs) before += leg.points.empty() ? 0 : length_of(leg.points);
+    for (const auto& run : runs) after += run.length;
+    if (!(after <= before + 1e-9 * std::max(1.0, before))) return false;
+    moved = 0;
+    for (const auto& run : runs) {
+        for (std::size_t m = run.first; m <= run.last; ++m) {
+            legs[m].points = run.points[m - run.first];
+            if (m > run.first) {
+                const Site& site = run.sites[m - run.first - 1];
+                const Site& old = legs[m].enter_site;
+                if (!(site.a == old.a && site.b == old.b && site.t == old.t)) ++moved;
+                legs[m - 1].exit_site = site;
+                legs[m].enter_site = site;
+            }
+        }
+    }
+    for (std::size_t m = 1; m < k; ++m) {
+        if (!fold_moved[m]) continue;
+        ++moved;
+        legs[m - 1].exit_site = funnel.crossings()[m].site;
+        legs[m].enter_site = funnel.crossings()[m].site;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::size_t refine_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, const FreeSpaceOf& free_space,
+                            const ConvexCellsOf& cells_of, Refinement* method) {
+    if (legs.size() < 2) return 0;
+    std::size_t moved = 0;
+    if (cells_of && funnel_corridor(graph, legs, cells_of, moved)) {
+        if (method) *method = Refinement::funnel;
+        return moved;
+    }
+    if (method) *method = Refinement::descent;
+    return descend_corridor(graph, legs, free_space);
 }
 
 }  // namespace osmag::planning

@@ -85,7 +85,7 @@ std::vector<std::pair<PlacePoint, PlacePoint>> reference_queries(const osmag::mo
 void time_queries(benchmark::State& state, const osmag::planning::Planner& planner,
                   const std::vector<std::pair<PlacePoint, PlacePoint>>& queries, osmag::planning::SearchMode mode) {
     std::vector<double> micros;
-    std::size_t found = 0, expanded = 0;
+    std::size_t found = 0, expanded = 0, funnel = 0, descent = 0;
     for (auto _ : state) {
         for (const auto& [s, g] : queries) {
             const auto t0 = std::chrono::steady_clock::now();
@@ -93,6 +93,8 @@ void time_queries(benchmark::State& state, const osmag::planning::Planner& plann
             micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
             found += r.found;
             expanded += r.expanded;
+            funnel += r.refinement == osmag::planning::Refinement::funnel;
+            descent += r.refinement == osmag::planning::Refinement::descent;
             benchmark::DoNotOptimize(r.cost);
         }
     }
@@ -103,23 +105,29 @@ void time_queries(benchmark::State& state, const osmag::planning::Planner& plann
     state.counters["found_share"] = static_cast<double>(found) / static_cast<double>(micros.size());
     state.counters["queries"] = static_cast<double>(queries.size());
     state.counters["expanded_mean"] = static_cast<double>(expanded) / static_cast<double>(micros.size());
+    if (funnel + descent > 0) {
+        state.counters["funnel"] = static_cast<double>(funnel);
+        state.counters["descent"] = static_cast<double>(descent);
+    }
 }
 
 /// Planner construction on the real map: traversal costs, passage graph, hierarchy.
 void BM_PlannerPrecomputeRealMap(benchmark::State& state) {
     if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");
     const auto map = load(real_map_path());
-    double graph_ms = 0, hierarchy_ms = 0, costs_ms = 0;
+    double graph_ms = 0, hierarchy_ms = 0, costs_ms = 0, cells_ms = 0;
     for (auto _ : state) {
         osmag::planning::Planner planner(map->graph, pedestrian());
         graph_ms = planner.stats().graph_ms;
         hierarchy_ms = planner.stats().hierarchy_ms;
         costs_ms = planner.stats().costs_ms;
+        cells_ms = planner.stats().cells_ms;
         benchmark::DoNotOptimize(planner.stats().edges);
     }
     state.counters["costs_ms"] = costs_ms;
     state.counters["graph_ms"] = graph_ms;
     state.counters["hierarchy_ms"] = hierarchy_ms;
+    state.counters["cells_ms"] = cells_ms;
 }
 BENCHMARK(BM_PlannerPrecomputeRealMap)->Unit(benchmark::kMillisecond);
 

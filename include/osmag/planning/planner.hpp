@@ -74,6 +74,13 @@ struct PathPoint {
     double level = 0.0;
 };
 
+/// How the metric path was shortened through its corridor (docs/planning.md).
+enum class Refinement {
+    none,     ///< not refined (off, a robot radius, or a route inside one area)
+    funnel,   ///< the funnel over the corridor's triangles
+    descent,  ///< the coordinate descent (fallback)
+};
+
 struct PlanResult {
     bool found = false;
     std::string reason = reason::no_route;  ///< a code of planning::reason
@@ -90,6 +97,7 @@ struct PlanResult {
     Location start, goal;
     std::size_t expanded = 0;   ///< search nodes settled (for benchmarks)
     bool hierarchical = false;  ///< whether the hierarchical search answered
+    Refinement refinement = Refinement::none;
 };
 
 enum class SearchMode { hierarchical, flat };
@@ -123,7 +131,8 @@ struct PlannerStats {
     std::size_t edges = 0;               ///< directed passage-graph edges
     std::size_t hierarchy_areas = 0;     ///< non-leaf areas with a boundary table
     std::size_t boundary_pairs = 0;      ///< entries of those tables
-    double costs_ms = 0.0, graph_ms = 0.0, hierarchy_ms = 0.0;
+    std::size_t cell_areas = 0;  ///< leaves cells_built for refinement
+    double costs_ms = 0.0, graph_ms = 0.0, hierarchy_ms = 0.0, cells_ms = 0.0;
 };
 
 class Planner {

@@ -1,0 +1,223 @@
+// Invariant tests of the convex cells and the string pulling (geometry/funnel.hpp): on
+// random polygons the pulled string must be the exact shortest path of PolygonShortestPaths,
+// through one polygon and through two polygons glued along a chord (a passage).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "osmag/geometry/funnel.hpp"
+#include "osmag/geometry/polygon.hpp"
+#include "osmag/geometry/shortest_path.hpp"
+
+using osmag::geometry::FunnelPath;
+using osmag::geometry::PointLocation;
+using osmag::geometry::PolygonShortestPaths;
+using osmag::geometry::ConvexCells;
+using osmag::geometry::Portal;
+using osmag::geometry::Site;
+using osmag::model::LocalPoint;
+
+namespace {
+
+/// A star-shaped (hence simple) polygon with integer vertices: many reflex vertices, and
+/// exact collinearities from the integer grid.
+std::vector<LocalPoint> random_star(std::mt19937& rng, int vertices) {
+    std::uniform_real_distribution<double> radius(5.0, 60.0);
+    std::vector<LocalPoint> ring;
+    for (int i = 0; i < vertices; ++i) {
+        const double angle = 2 * M_PI * i / vertices;
+        const double r = radius(rng);
+        ring.push_back({std::round(r * std::cos(angle)), std::round(r * std::sin(angle))});
+    }
+    return ring;
+}
+
+double distance(LocalPoint a, LocalPoint b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double length_of(const FunnelPath& path) {
+    double length = 0;
+    for (std::size_t i = 1; i < path.corners.size(); ++i)
+        length += distance(path.corners[i - 1].site.approximate(), path.corners[i].site.approximate());
+    return length;
+}
+
+/// Sites inside or on the polygon: vertices, edge midpoints, integer points.
+std::vector<Site> sites_in(std::mt19937& rng, const PolygonShortestPaths& polygon, int count) {
+    const auto& ring = polygon.ring();
+    std::vector<Site> sites;
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(ring.size()) - 1);
+    std::uniform_int_distribution<int> coordinate(-60, 60);
+    while (static_cast<int>(sites.size()) < count) {
+        const std::size_t k = static_cast<std::size_t>(pick(rng));
+        Site site;
+        switch (sites.size() % 3) {
+            case 0: site = Site::point(ring[k]); break;
+            case 1: site = Site::midpoint(ring[k], ring[(k + 1) % ring.size()]); break;
+            default: site = Site::point({double(coordinate(rng)), double(coordinate(rng))});
+        }
+        if (polygon.locate(site) != PointLocation::outside) sites.push_back(site);
+    }
+    return sites;
+}
+
+}  // namespace
+
+TEST_CASE("convex cells partition the polygon", "[geometry][funnel][invariants]") {
+    std::mt19937 rng(41);
+    for (int polygon = 0; polygon < 40; ++polygon) {
+        const PolygonShortestPaths shortest(random_star(rng, 8 + 3 * polygon));
+        const ConvexCells cells(shortest.ring(), {});
+        REQUIRE(cells.valid());
+        REQUIRE(cells.cell_count() >= 1);
+        REQUIRE(cells.cell_count() <= cells.vertices().size() - 2);
+        double area = 0;
+        for (std::uint32_t c = 0; c < cells.cell_count(); ++c) {
+            std::vector<LocalPoint> cell;
+            for (const auto v : cells.cell(c)) cell.push_back(cells.vertices()[v]);
+            REQUIRE(cell.size() >= 3);
+            // Convex, counter-clockwise: no right turn anywhere.
+            for (std::size_t i = 0; i < cell.size(); ++i) {
+                const LocalPoint a = cell[i], b = cell[(i + 1) % cell.size()], d = cell[(i + 2) % cell.size()];
+                REQUIRE((b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x) >= 0);  // integer input: exact
+            }
+            area += osmag::geometry::signed_area(cell);
+        }
+        REQUIRE(area == Approx(osmag::geometry::signed_area(shortest.ring())).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("a string pulled through one polygon is its exact shortest path", "[geometry][funnel][invariants]") {
+    std::mt19937 rng(2026);
+    std::size_t compared = 0;
+    for (int polygon = 0; polygon < 30; ++polygon) {
+        const PolygonShortestPaths shortest(random_star(rng, 10 + 4 * polygon));
+        const ConvexCells cells(shortest.ring(), {});
+        REQUIRE(cells.valid());
+        const auto sites = sites_in(rng, shortest, 24);
+        for (std::size_t i = 0; i < sites.size(); ++i)
+            for (std::size_t j = 0; j < sites.size(); j += 3) {
+                const auto from = cells.locate(sites[i]), to = cells.locate(sites[j]);
+                REQUIRE(from);
+                REQUIRE(to);
+                std::vector<Portal> portals;
+                cells.append_portals(*from, *to, portals);
+                const auto path = osmag::geometry::pull_string(sites[i], portals, sites[j], {});
+                REQUIRE(path);
+                const auto exact = shortest.shortest_path(sites[i], sites[j]);
+                REQUIRE(exact);
+                INFO("polygon " << polygon << " sites " << i << " " << j);
+                REQUIRE(length_of(*path) == Approx(exact->length).margin(1e-9));
+                // Every corner-to-corner segment lies in the polygon (exactly).
+                for (std::size_t k = 1; k < path->corners.size(); ++k)
+                    REQUIRE(shortest.visible(path->corners[k - 1].site, path->corners[k].site));
+                for (std::size_t k = 1; k < path->corners.size(); ++k)
+                    REQUIRE(path->corners[k - 1].portal <= path->corners[k].portal);
+                ++compared;
+            }
+    }
+    CHECK(compared == 30 * 24 * 8);
+}
+
+TEST_CASE("a string pulled through two polygons glued along a chord is the shortest path of their union",
+          "[geometry][funnel][invariants]") {
+    std::mt19937 rng(99);
+    std::size_t compared = 0, crossings_checked = 0;
+    for (int polygon = 0; polygon < 60; ++polygon) {
+        const PolygonShortestPaths whole(random_star(rng, 12 + 2 * polygon));
+        const auto& ring = whole.ring();
+        const std::size_t n = ring.size();
+        // A chord between two vertices that see each other through the inside.
+        std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+        std::optional<std::pair<std::size_t, std::size_t>> chord;
+        for (int attempt = 0; attempt < 200 && !chord; ++attempt) {
+            std::size_t i = pick(rng), j = pick(rng);
+            if (i > j) std::swap(i, j);
+            if (j - i < 2 || j - i > n - 2) continue;
+            const Site mid = Site::midpoint(ring[i], ring[j]);
+            if (whole.locate(mid) != PointLocation::inside || !whole.visible(Site::point(ring[i]), Site::point(ring[j])))
+                continue;
+            chord = {i, j};
+        }
+        if (!chord) continue;
+        const auto [i, j] = *chord;
+        std::vector<LocalPoint> first(ring.begin() + static_cast<std::ptrdiff_t>(i), ring.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+        std::vector<LocalPoint> second(ring.begin() + static_cast<std::ptrdiff_t>(j), ring.end());
+        second.insert(second.end(), ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+        const PolygonShortestPaths a(first), b(second);
+        if (!a.is_simple() || !b.is_simple()) continue;  // the chord touched another vertex
+        const ConvexCells cells_a(a.ring(), {ring[i], ring[j]}), cells_b(b.ring(), {ring[i], ring[j]});
+        REQUIRE(cells_a.valid());
+        REQUIRE(cells_b.valid());
+        const auto out = cells_a.boundary_edge(ring[i], ring[j]);
+        const auto in = cells_b.boundary_edge(ring[i], ring[j]);
+        REQUIRE(out);
+        REQUIRE(in);
+        // The two polygons lie on either side of the chord: the portals agree.
+        REQUIRE(out->leaving.left == in->entering().left);
+        REQUIRE(out->leaving.right == in->entering().right);
+        const auto starts = sites_in(rng, a, 8);
+        const auto goals = sites_in(rng, b, 8);
+        for (const auto& s : starts)
+            for (const auto& g : goals) {
+                const auto from = cells_a.locate(s), to = cells_b.locate(g);
+                REQUIRE(from);
+                REQUIRE(to);
+                std::vector<Portal> portals;
+                cells_a.append_portals(*from, out->cell, portals);
+                const std::size_t passage = portals.size();
+                portals.push_back(out->leaving);
+                cells_b.append_portals(in->cell, *to, portals);
+                const auto path = osmag::geometry::pull_string(s, portals, g, {passage});
+                if (!path) {
+                    auto pr = [](const Site& x) { auto p = x.approximate(); return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; };
+                    std::string text = "s " + pr(s) + " t=" + std::to_string(s.t) + " g " + pr(g) + " t=" + std::to_string(g.t) + "\nportals:";
+                    for (auto& p : portals) text += " [L" + pr(Site::point(p.left)) + " R" + pr(Site::point(p.right)) + "]";
+                    text += "\npassage " + std::to_string(passage);
+                    FAIL(text);
+                }
+                const auto exact = whole.shortest_path(s, g);
+                REQUIRE(exact);
+                if (std::abs(length_of(*path) - exact->length) > 1e-9) {
+                    auto pr = [](const Site& x) { auto p = x.approximate(); return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; };
+                    std::string text = "s " + pr(s) + " g " + pr(g) + "\nportals:";
+                    for (auto& p : portals) text += " [L" + pr(Site::point(p.left)) + " R" + pr(Site::point(p.right)) + "]";
+                    text += "\ncorners:";
+                    for (auto& c : path->corners) text += " " + pr(c.site) + "@" + std::to_string(c.portal);
+                    text += "\nexact:";
+                    for (auto& p : exact->points) text += " " + pr(Site::point(p));
+                    text += "\npassage " + std::to_string(passage);
+                    FAIL(text);
+                }
+                // The crossing lies on the chord, on the path: the path through it is no longer.
+                REQUIRE(path->crossings.size() == 1);
+                const auto& crossing = path->crossings[0];
+                REQUIRE(crossing.s >= 0.0);
+                REQUIRE(crossing.s <= 1.0);
+                const Portal& p = portals[passage];
+                const LocalPoint x{p.left.x + crossing.s * (p.right.x - p.left.x),
+                                   p.left.y + crossing.s * (p.right.y - p.left.y)};
+                const auto& corners = path->corners;
+                double through = 0;
+                for (std::size_t k = 1; k <= crossing.corner; ++k)
+                    through += distance(corners[k - 1].site.approximate(), corners[k].site.approximate());
+                through += distance(corners[crossing.corner].site.approximate(), x);
+                through += distance(x, corners[crossing.corner + 1].site.approximate());
+                for (std::size_t k = crossing.corner + 2; k < corners.size(); ++k)
+                    through += distance(corners[k - 1].site.approximate(), corners[k].site.approximate());
+                if (std::abs(through - length_of(*path)) > 1e-9) {
+                    auto pr = [](const Site& x) { auto p = x.approximate(); return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; };
+                    std::string text = "s " + pr(s) + " g " + pr(g) + "\nportals:";
+                    for (auto& p : portals) text += " [L" + pr(Site::point(p.left)) + " R" + pr(Site::point(p.right)) + "]";
+                    text += "\ncorners:";
+                    for (auto& c : path->corners) text += " " + pr(c.site) + "@" + std::to_string(c.portal);
+                    text += "\npassage " + std::to_string(passage) + " s=" + std::to_string(crossing.s) + " corner " + std::to_string(crossing.corner);
+                    FAIL(text);
+                }
+                ++compared;
+                ++crossings_checked;
+            }
+    }
+    CHECK(compared > 2000);
+    CHECK(crossings_checked == compared);
+}
