@@ -48,8 +48,10 @@ struct KeyHash {
 
 double polyline_length(const std::vector<LocalPoint>& points) {
     double length = 0;
-    for (std::size_t i = 1; i < points.size(); ++i)
-        length += std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        const double dx = points[i].x - points[i - 1].x, dy = points[i].y - points[i - 1].y;
+        length += std::sqrt(dx * dx + dy * dy);
+    }
     return length;
 }
 

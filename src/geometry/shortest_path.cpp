@@ -42,7 +42,12 @@ Box join(const Box& a, const Box& b) {
             std::max(a.ymax, b.ymax)};
 }
 
-double distance(LocalPoint a, LocalPoint b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// sqrt of the sum of squares (within two ulps; local coordinates are far from overflow)
+// rather than std::hypot, which is several times slower.
+double distance(LocalPoint a, LocalPoint b) {
+    const double dx = a.x - b.x, dy = a.y - b.y;
+    return std::sqrt(dx * dx + dy * dy);
+}
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
@@ -364,7 +369,7 @@ struct PolygonShortestPaths::Impl {
         q.location = location;
         if (q.location == PointLocation::outside) return q;
         const bool bounded = beyond < infinity;
-        // hypot is within one ulp: a squared length this far above beyond² is surely longer.
+        // distance() is within two ulps: a squared length this far above beyond² is surely longer.
         const double far = beyond * beyond * (1 + 1e-6);
         for (std::size_t k = 0; k < nodes.size(); ++k) {
             const std::size_t v = nodes[k];
@@ -477,7 +482,7 @@ struct PolygonShortestPaths::Impl {
         if (lazy_source) {
             const XP& s = *lazy_source;
             same.assign(nodes.size(), 0);
-            // hypot is within one ulp: a squared length this far above worst² is surely longer.
+            // distance() is within two ulps: a squared length this far above worst² is surely longer.
             const double far = worst < infinity ? worst * worst * (1 + 1e-6) : infinity;
             for (std::size_t k = 0; k < nodes.size(); ++k) {
                 const std::size_t v = nodes[k];

@@ -825,8 +825,10 @@ namespace {
 
 double length_2d(const std::vector<LocalPoint>& points) {
     double total = 0.0;
-    for (std::size_t k = 1; k < points.size(); ++k)
-        total += std::hypot(points[k].x - points[k - 1].x, points[k].y - points[k - 1].y);
+    for (std::size_t k = 1; k < points.size(); ++k) {
+        const double dx = points[k].x - points[k - 1].x, dy = points[k].y - points[k - 1].y;
+        total += std::sqrt(dx * dx + dy * dy);
+    }
     return total;
 }
 
