@@ -115,6 +115,10 @@ inline std::optional<Orientation> orient_at_segment_end(const XP& s, const XP& u
 
 inline Orientation orient(const XP& p, const XP& q, const XP& r) {
     if (p.plain() && q.plain() && r.plain()) return orient_plain(p.a, q.a, r.a);
+    // Two points the same (as given): collinear, before any arithmetic (the filters below
+    // cannot certify a zero).
+    const auto same_site = [](const XP& x, const XP& y) { return x.a == y.a && x.b == y.b && x.t == y.t; };
+    if (same_site(p, q) || same_site(q, r) || same_site(p, r)) return CGAL::COLLINEAR;
     // One site on a segment: the orientation is cyclic, so put it first.
     if (!p.plain() && q.plain() && r.plain()) {
         if (const auto o = orient_at_segment_end(p, q, r)) return *o;

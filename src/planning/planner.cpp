@@ -207,9 +207,15 @@ struct Planner::Impl {
     mutable std::vector<std::uint32_t> goal_position;
     mutable std::vector<std::uint32_t> open_stamp;  // per area: holds start or goal
     mutable std::uint32_t generation = 0;
+    // A queue entry is a passage (or the goal), or a join not yet measured: its cost is
+    // a lower bound (the straight line) until it is popped, measured exactly, and relaxed
+    // with the exact cost (lazy evaluation keeps A* exact: the bound never overestimates).
+    enum class Link : std::uint8_t { none, start, goal, direct };
     struct QueueItem {
         double f, g;
         std::uint32_t node;
+        Link link = Link::none;
+        std::uint32_t position = 0;  // start / goal: the passage's position in its area
         bool operator>(const QueueItem& other) const {
             return f > other.f || (f == other.f && node > other.node);
         }
@@ -217,10 +223,35 @@ struct Planner::Impl {
     mutable std::vector<QueueItem> queue;
     // Convex cells of the free-space leaves, for refinement (built with the planner).
     mutable std::vector<std::unique_ptr<geometry::ConvexCells>> cell_tables;
+    mutable std::vector<std::vector<std::int32_t>> crossing_cell;  // per area and passage position; -1: none
     mutable std::vector<char> cells_built;
     const geometry::ConvexCells* convex_cells(AreaIndex area) const;
+    // Joins of the current query measured so far (lazy joins): per position in the start
+    // / goal area, the exact path (empty: not measured; nullopt: unreachable).
+    struct Join {
+        bool lazy = false;
+        AreaIndex area = none;
+        LocalPoint point;
+        std::uint32_t cell = 0;
+        std::vector<std::optional<std::vector<LocalPoint>>> paths;
+        std::vector<char> measured;
+    };
+    mutable Join start_join, goal_join;
+    mutable std::optional<std::vector<LocalPoint>> direct_path;
+    /// The exact path from the join's point to the crossing of passage position i
+    /// (string pulling through the area's cells), memoised for the query.
+    const std::optional<std::vector<LocalPoint>>& measure(Join& join, std::size_t i) const;
+    /// Sets the join up for a point in an area; lazy when the area has convex cells that
+    /// hold the point (point robots), else every path now (TraversalCosts::from_point).
+    void prepare_join(Join& join, AreaIndex area, LocalPoint point) const;
+    mutable std::vector<geometry::Portal> join_portals;
     mutable LocalPoint target;
-    mutable double target_z = 0.0;
+    mutable double target_z = 0.0, query_start_z = 0.0;
+    mutable std::vector<char> goal_exact;  // per passage: goal_cost is exact (else a lower bound)
+    void push_link(const QueueItem& item) const {
+        queue.push_back(item);
+        std::push_heap(queue.begin(), queue.end(), std::greater<QueueItem>());
+    }
     std::uint32_t begin_search(LocalPoint goal_xy, double goal_z) const;
     /// After the goal passages and their costs are set: d(L, goal) for every landmark.
     void set_landmark_goal(const std::vector<std::pair<PassageIndex, double>>& goals) const;
@@ -228,6 +259,7 @@ struct Planner::Impl {
     double heuristic(std::uint32_t node) const;
     void relax(std::uint32_t node, double cost, const Parent& from) const;
     std::size_t run_search(bool hierarchical) const;
+    void measure_link(const QueueItem& item) const;
     std::optional<double> between(PassageIndex from, PassageIndex to, SearchMode mode) const;
 
     void build(bool compute_costs);
@@ -296,10 +328,11 @@ void Planner::Impl::build(bool compute_costs) {
     t0 = std::chrono::steady_clock::now();
     if (options.hierarchy) build_hierarchy();
     stats.hierarchy_ms = elapsed_ms(t0);
-    // Refinement's cell_tables up front, so that no query pays for them.
+    // Convex cells up front (joins and refinement pull strings through them), so that no
+    // query pays for them.
     t0 = std::chrono::steady_clock::now();
     cells_built.clear();
-    if (options.refine && model->radius_m() == 0.0)
+    if (model->radius_m() == 0.0)
         for (AreaIndex a = 0; a < na; ++a)
             if (table[a]) stats.cell_areas += convex_cells(a) != nullptr;
     stats.cells_ms = elapsed_ms(t0);
@@ -309,6 +342,7 @@ void Planner::Impl::build(bool compute_costs) {
     parent.assign(np + 1, Parent{});
     goal_stamp.assign(np, 0);
     goal_cost.assign(np, infinity);
+    goal_exact.assign(np, 1);
     goal_position.assign(np, 0);
     open_stamp.assign(na, 0);
 }
@@ -942,12 +976,23 @@ std::size_t Planner::Impl::run_search(bool hierarchical) const {
         const QueueItem top = queue.back();
         queue.pop_back();
         const std::uint32_t u = top.node;
+        if (top.link != Link::none) {
+            measure_link(top);
+            continue;
+        }
         if (top.g > g[u]) continue;  // stale entry
         if (u == goal_node) break;
         ++expanded;
         const double gu = g[u];
-        if (goal_stamp[u] == gen)
-            relax(goal_node, gu + goal_cost[u], {u, Via::goal, goal_position[u], 0, 0});
+        if (goal_stamp[u] == gen) {
+            if (goal_exact[u]) {
+                relax(goal_node, gu + goal_cost[u], {u, Via::goal, goal_position[u], 0, 0});
+            } else {
+                // A lower bound of the join: h(u) bounds it too (the join is one way to the goal).
+                const double bound = gu + goal_cost[u];
+                push_link({gu + std::max(goal_cost[u], heuristic(u)), bound, u, Link::goal, goal_position[u]});
+            }
+        }
         if (!hierarchical) {
             for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
                 const auto& edge = edges[e];
@@ -986,6 +1031,43 @@ std::size_t Planner::Impl::run_search(bool hierarchical) const {
     return expanded;
 }
 
+void Planner::Impl::measure_link(const QueueItem& item) const {
+    const std::uint32_t goal_node = static_cast<std::uint32_t>(graph->passages().size());
+    switch (item.link) {
+        case Link::start: {
+            const PassageIndex p = item.node;
+            const auto& path = measure(start_join, item.position);
+            if (!path) return;
+            const double c = segment_cost(start_join.area, length_2d(*path), z[p] - query_start_z);
+            if (std::isfinite(c)) relax(p, c + penalty[p], {none, Via::start, item.position, 0, 0});
+            return;
+        }
+        case Link::goal: {
+            const PassageIndex u = item.node;
+            const auto& path = measure(goal_join, item.position);
+            if (!path) return;
+            const double c = segment_cost(goal_join.area, length_2d(*path), target_z - z[u]);
+            if (std::isfinite(c)) relax(goal_node, g[u] + c, {u, Via::goal, item.position, 0, 0});
+            return;
+        }
+        case Link::direct: {
+            const auto* cells = convex_cells(start_join.area);
+            join_portals.clear();
+            cells->append_portals(start_join.cell, goal_join.cell, join_portals);
+            const auto pulled = geometry::pull_string(geometry::Site::point(start_join.point), join_portals,
+                                                      geometry::Site::point(goal_join.point), {});
+            if (!pulled) return;
+            std::vector<LocalPoint> points;
+            for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
+            const double c = segment_cost(start_join.area, length_2d(points), target_z - query_start_z);
+            direct_path = std::move(points);
+            if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
+            return;
+        }
+        case Link::none: return;
+    }
+}
+
 std::optional<double> Planner::Impl::between(PassageIndex from, PassageIndex to, SearchMode mode) const {
     if (!passage_open(from) || !passage_open(to)) return std::nullopt;
     if (edge_begin[from] == edge_begin[from + 1]) return std::nullopt;
@@ -1000,6 +1082,7 @@ std::optional<double> Planner::Impl::between(PassageIndex from, PassageIndex to,
     }
     goal_stamp[to] = generation;
     goal_cost[to] = 0.0;
+    goal_exact[to] = 1;
     goal_position[to] = 0;
     set_landmark_goal({{to, 0.0}});
     relax(from, 0.0, {none, Via::start, 0, 0, 0});
@@ -1037,12 +1120,19 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     }
     const double zs = graph->elevation(start.level), zg = graph->elevation(goal.level);
     const LocalPoint ps = result.start.point, pg = result.goal.point;
-    const auto start_paths = costs.from_point(sa, ps);
-    const auto goal_paths = costs.from_point(ga, pg);
+    prepare_join(start_join, sa, ps);
+    prepare_join(goal_join, ga, pg);
     const auto* st = table[sa];
     const auto* gt = table[ga];
+    // A lower bound of a join's length: the straight line, shrunk so that rounding never
+    // makes it exceed the exact length.
+    const auto straight = [](LocalPoint a, LocalPoint b) {
+        const double dx = a.x - b.x, dy = a.y - b.y;
+        return std::sqrt(dx * dx + dy * dy) * (1 - 1e-12);
+    };
 
     const std::uint32_t goal_node = begin_search(pg, zg);
+    query_start_z = zs;
     const std::uint32_t gen = generation;
     const bool hierarchical = mode == SearchMode::hierarchical && options.hierarchy && !summaries.empty();
     result.hierarchical = hierarchical;
@@ -1050,14 +1140,18 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         open_ancestors(sa);
         open_ancestors(ga);
     }
-    // Goal side: the cost from each passage of the goal area to the goal point.
+    // Goal side: the cost from each passage of the goal area to the goal point (a lower
+    // bound, measured when the search gets there, for a lazy join).
     for (std::size_t i = 0; i < gt->size(); ++i) {
         const PassageIndex p = gt->passages[i];
-        if (!goal_paths[i] || !passage_open(p) || !gt->passage_status[i].empty()) continue;
-        const double c = segment_cost(ga, goal_paths[i]->length, zg - z[p]);
+        if (!passage_open(p) || !gt->passage_status[i].empty()) continue;
+        if (!goal_join.lazy && !goal_join.paths[i]) continue;
+        const double length = goal_join.lazy ? straight(pg, gt->crossing_points[i]) : length_2d(*goal_join.paths[i]);
+        const double c = segment_cost(ga, length, zg - z[p]);
         if (!std::isfinite(c)) continue;
         goal_stamp[p] = gen;
         goal_cost[p] = c;
+        goal_exact[p] = !goal_join.lazy;
         goal_position[p] = static_cast<std::uint32_t>(i);
     }
     if (!landmarks.empty()) {
@@ -1066,19 +1160,30 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
             if (goal_stamp[gt->passages[i]] == gen) goals.push_back({gt->passages[i], goal_cost[gt->passages[i]]});
         set_landmark_goal(goals);
     }
-    bool start_connected = false;
+    std::size_t start_links = 0;
     for (std::size_t i = 0; i < st->size(); ++i) {
         const PassageIndex p = st->passages[i];
-        if (!start_paths[i] || !passage_open(p) || !st->passage_status[i].empty()) continue;
-        const double c = segment_cost(sa, start_paths[i]->length, z[p] - zs);
+        if (!passage_open(p) || !st->passage_status[i].empty()) continue;
+        if (start_join.lazy) {
+            const double c = segment_cost(sa, straight(ps, st->crossing_points[i]), z[p] - zs);
+            if (!std::isfinite(c)) continue;
+            const double cost = c + penalty[p];
+            push_link({cost + heuristic(p), cost, p, Link::start, static_cast<std::uint32_t>(i)});
+            ++start_links;
+            continue;
+        }
+        if (!start_join.paths[i]) continue;
+        const double c = segment_cost(sa, length_2d(*start_join.paths[i]), z[p] - zs);
         if (!std::isfinite(c)) continue;
-        start_connected = true;
         relax(p, c + penalty[p], {none, Via::start, static_cast<std::uint32_t>(i), 0, 0});
     }
-    std::optional<geometry::PolygonPath> direct;
+    direct_path.reset();
     if (sa == ga) {
-        direct = costs.shortest_path(sa, geometry::Site::point(ps), geometry::Site::point(pg));
-        if (direct) {
+        if (start_join.lazy && goal_join.lazy) {
+            const double c = segment_cost(sa, straight(ps, pg), zg - zs);
+            if (std::isfinite(c)) push_link({c, c, goal_node, Link::direct, 0});
+        } else if (const auto direct = costs.shortest_path(sa, geometry::Site::point(ps), geometry::Site::point(pg))) {
+            direct_path = direct->points;
             const double c = segment_cost(sa, direct->length, zg - zs);
             if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
         }
@@ -1086,6 +1191,14 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     const std::size_t expanded = run_search(hierarchical);
     result.expanded = expanded;
     if (stamp[goal_node] != gen || !std::isfinite(g[goal_node])) {
+        // A lazy join reaches every crossing in its (simple) polygon, and the costs depend
+        // on the length only through its growth: a finite bound means a finite cost.
+        bool start_connected = start_join.lazy && start_links > 0;
+        for (std::size_t i = 0; i < st->size() && !start_connected && !start_join.lazy; ++i) {
+            const PassageIndex p = st->passages[i];
+            if (!passage_open(p) || !st->passage_status[i].empty() || !start_join.paths[i]) continue;
+            start_connected = std::isfinite(segment_cost(sa, length_2d(*start_join.paths[i]), z[p] - zs));
+        }
         result.reason = start_connected ? reason::no_route : reason::start_isolated;
         std::ostringstream m;
         if (!start_connected && sa != ga) {
@@ -1125,7 +1238,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     if (steps.front().via == Via::direct) {
         Leg leg;
         leg.area = sa;
-        leg.points = direct->points;
+        leg.points = *direct_path;
         leg.z_enter = zs;
         leg.z_exit = zg;
         leg.enter_site = geometry::Site::point(ps);
@@ -1146,7 +1259,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         Leg start_leg;
         start_leg.area = sa;
         start_leg.exit = st->passages[first];
-        start_leg.points = start_paths[first]->points;
+        start_leg.points = *start_join.paths[first];
         start_leg.enter_site = geometry::Site::point(ps);
         start_leg.exit_site = st->crossing_sites[first];
         start_leg.z_enter = zs;
@@ -1169,7 +1282,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         Leg goal_leg;
         goal_leg.area = ga;
         goal_leg.enter = gt->passages[last];
-        goal_leg.points = goal_paths[last]->points;
+        goal_leg.points = *goal_join.paths[last];
         std::reverse(goal_leg.points.begin(), goal_leg.points.end());
         goal_leg.enter_site = gt->crossing_sites[last];
         goal_leg.exit_site = geometry::Site::point(pg);
@@ -1248,6 +1361,7 @@ const geometry::ConvexCells* Planner::Impl::convex_cells(AreaIndex area) const {
         cells_built.assign(graph->areas().size(), 0);
         cell_tables.clear();
         cell_tables.resize(graph->areas().size());
+        crossing_cell.assign(graph->areas().size(), {});
     }
     if (!cells_built[area]) {
         cells_built[area] = 1;
@@ -1258,10 +1372,61 @@ const geometry::ConvexCells* Planner::Impl::convex_cells(AreaIndex area) const {
             for (const PassageIndex p : table[area]->passages)
                 for (const auto& point : graph->passage(p).points) keep.push_back(point);
             auto t = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
-            if (t->valid()) cell_tables[area] = std::move(t);
+            if (t->valid()) {
+                auto& cells_of_sites = crossing_cell[area];
+                cells_of_sites.assign(table[area]->size(), -1);
+                for (std::size_t i = 0; i < table[area]->size(); ++i) {
+                    if (!table[area]->passage_status[i].empty()) continue;
+                    if (const auto c = t->locate(table[area]->crossing_sites[i]))
+                        cells_of_sites[i] = static_cast<std::int32_t>(*c);
+                }
+                cell_tables[area] = std::move(t);
+            }
         }
     }
     return cell_tables[area].get();
+}
+
+void Planner::Impl::prepare_join(Join& join, AreaIndex area, LocalPoint point) const {
+    const auto* t = table[area];
+    join.area = area;
+    join.point = point;
+    join.lazy = false;
+    join.paths.assign(t->size(), std::nullopt);
+    join.measured.assign(t->size(), 0);
+    if (model->radius_m() == 0.0) {
+        if (const auto* cells = convex_cells(area)) {
+            if (const auto c = cells->locate(geometry::Site::point(point))) {
+                join.lazy = true;
+                join.cell = *c;
+                return;
+            }
+        }
+    }
+    auto paths = costs.from_point(area, point);
+    for (std::size_t i = 0; i < t->size(); ++i) {
+        join.measured[i] = 1;
+        if (paths[i]) join.paths[i] = std::move(paths[i]->points);
+    }
+}
+
+const std::optional<std::vector<LocalPoint>>& Planner::Impl::measure(Join& join, std::size_t i) const {
+    auto& path = join.paths[i];
+    if (join.measured[i]) return path;
+    join.measured[i] = 1;
+    const std::int32_t target = crossing_cell[join.area][i];
+    if (target < 0) return path;
+    const auto* cells = convex_cells(join.area);
+    join_portals.clear();
+    cells->append_portals(join.cell, static_cast<std::uint32_t>(target), join_portals);
+    const auto pulled = geometry::pull_string(geometry::Site::point(join.point), join_portals,
+                                              table[join.area]->crossing_sites[i], {});
+    if (!pulled) return path;
+    std::vector<LocalPoint> points;
+    points.reserve(pulled->corners.size());
+    for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
+    path = std::move(points);
+    return path;
 }
 
 // --- Public API ------------------------------------------------------------------------------

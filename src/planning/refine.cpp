@@ -278,6 +278,7 @@ struct Crossing {
     enum Kind { fixed, glued, fold } kind = fixed;
     LocalPoint a, b;  ///< the passage's nodes (glued and fold)
     ConvexCells::BoundaryEdge out, in;  ///< the passage in the area before / after
+    bool edges = false;                 ///< out and in hold (the passage is an edge of both)
     Site site;  ///< fold: the current crossing point
 };
 
@@ -313,9 +314,11 @@ public:
     std::optional<Run> pull(std::size_t first, std::size_t last) {
         const Site start = start_of(first), goal = end_of(last);
         std::optional<std::uint32_t> from, to;
-        if (first > 0 && crossings_[first].kind == Crossing::fold) from = crossings_[first].in.cell;
+        if (first > 0 && crossings_[first].kind == Crossing::fold && crossings_[first].edges)
+            from = crossings_[first].in.cell;
         else from = tri_[first]->locate(start);
-        if (last + 1 < legs_.size() && crossings_[last + 1].kind == Crossing::fold) to = crossings_[last + 1].out.cell;
+        if (last + 1 < legs_.size() && crossings_[last + 1].kind == Crossing::fold && crossings_[last + 1].edges)
+            to = crossings_[last + 1].out.cell;
         else to = tri_[last]->locate(goal);
         if (!from || !to) return std::nullopt;
         portals_.clear();
@@ -393,11 +396,19 @@ bool funnel_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, cons
         if (!movable) continue;  // fixed: a snapped or multi-node crossing stays where the costs put it
         const auto out = tri[m - 1]->boundary_edge(p.points[0], p.points[1]);
         const auto in = tri[m]->boundary_edge(p.points[0], p.points[1]);
-        if (!out || !in) return false;  // not one straight stretch of both walls: the descent moves it
         c.a = p.points[0];
         c.b = p.points[1];
+        if (!out || !in) {
+            // Not one edge of both areas' cells (the wall bends between the nodes, or they
+            // are no vertices): the string splits there, and the crossing moves by the
+            // one-dimensional descent along the passage.
+            c.kind = Crossing::fold;
+            c.site = enter;
+            continue;
+        }
         c.out = *out;
         c.in = *in;
+        c.edges = true;
         const Portal entering = in->entering();
         if (same_point(out->leaving.left, entering.left) && same_point(out->leaving.right, entering.right)) {
             c.kind = Crossing::glued;
@@ -414,7 +425,7 @@ bool funnel_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, cons
     for (std::size_t m = 1; m + 1 < k; ++m) {
         const auto& in = crossings[m];
         auto& out = crossings[m + 1];
-        if (in.kind == Crossing::fixed || out.kind != Crossing::glued) continue;
+        if (!in.edges || !out.edges || out.kind != Crossing::glued) continue;
         const Portal& p = in.in.leaving;
         const Portal& q = out.out.leaving;
         const bool same_edge = (same_point(p.left, q.left) && same_point(p.right, q.right)) ||
