@@ -422,36 +422,48 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
         path.corners.push_back({c.i == 0 ? start : c.i == n + 1 ? goal : Site::point(at(c)), c.i});
         last_corner = c;
     };
-    Ref apex{0, true}, left{0, true}, right{0, false};
-    for (std::size_t i = 1; i <= n + 1; ++i) {
-        const Ref l{i, true}, r{i, false};
-        // The right side tightens when r is not to the right of apex → right (an end point
-        // shared with the previous portal changes nothing).
-        if (!same(r, right) && (same(r, apex) || turn(apex, right, r) >= 0)) {
-            if (same(r, apex) || same(apex, right) || same(apex, left) || turn(apex, left, r) < 0) {
-                right = r;
-            } else {
-                // r passes the left side: its end point is a corner; start afresh from it.
-                add_corner(left);
-                apex = left;
-                right = left;
-                i = apex.i;
-                continue;
+    // The funnel as a deque (Lee and Preparata): left chain deque[lo..apex] (its tail at
+    // lo), right chain deque[apex..hi) (its tail at hi − 1). Walking out from the apex the
+    // left chain turns left at every point and the right chain right; each is the shortest
+    // path from the apex to its tail. A new end point pops the tail of its chain while the
+    // chain would not bend around it; a chain popped down to the apex is checked against
+    // the other chain, whose points then become corners while the new point passes them.
+    // Every point enters and leaves once: O(n) orientation tests.
+    thread_local std::vector<Ref> funnel;
+    funnel.assign(2 * (n + 2) + 2, Ref{0, true});
+    std::size_t lo = n + 2, hi = n + 3, apex = n + 2;
+    funnel[apex] = Ref{0, true};
+    const auto add_left = [&](Ref l) {
+        if (same(l, funnel[lo])) return;  // the same point as the tail (a fan around it)
+        while (lo < apex && turn(funnel[lo + 1], funnel[lo], l) <= 0) ++lo;
+        if (lo == apex) {
+            while (apex + 1 < hi && turn(funnel[apex], funnel[apex + 1], l) < 0) {
+                ++apex;
+                add_corner(funnel[apex]);
             }
+            lo = apex;
         }
-        if (!same(l, left) && (same(l, apex) || turn(apex, left, l) <= 0)) {
-            if (same(l, apex) || same(apex, left) || same(apex, right) || turn(apex, right, l) > 0) {
-                left = l;
-            } else {
-                add_corner(right);
-                apex = right;
-                left = right;
-                i = apex.i;
-                continue;
+        funnel[--lo] = l;
+    };
+    const auto add_right = [&](Ref r) {
+        if (same(r, funnel[hi - 1])) return;
+        while (hi - 1 > apex && turn(funnel[hi - 2], funnel[hi - 1], r) >= 0) --hi;
+        if (hi - 1 == apex) {
+            while (apex > lo && turn(funnel[apex], funnel[apex - 1], r) > 0) {
+                --apex;
+                add_corner(funnel[apex]);
             }
+            hi = apex + 1;
         }
+        funnel[hi++] = r;
+    };
+    for (std::size_t i = 1; i <= n; ++i) {
+        add_left({i, true});
+        add_right({i, false});
     }
-    add_corner({n + 1, true});
+    // The goal joins the left chain, which is then the rest of the path.
+    add_left({n + 1, true});
+    for (std::size_t k = apex; k-- > lo;) add_corner(funnel[k]);
     if (path.corners.size() == 1) path.corners.push_back({goal, n + 1});  // start = goal: keep both ends
     path.corners.back().site = goal;
     path.corners.back().portal = n + 1;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <utility>
@@ -113,6 +114,106 @@ inline std::optional<Orientation> orient_at_segment_end(const XP& s, const XP& u
     return std::nullopt;
 }
 
+// --- Exact arithmetic on expansions (Shewchuk, "Adaptive precision floating-point
+// arithmetic and fast robust geometric predicates", 1997): a number is an unevaluated sum
+// of doubles, nonoverlapping and in increasing magnitude; sums and products by a double
+// are exact. Enough for the orientation of a site a + t·(b − a) against two points, which
+// the kernels would otherwise settle with a lazy exact number type, much more slowly.
+namespace expansion {
+
+inline void two_sum(double a, double b, double& x, double& y) {
+    x = a + b;
+    const double bv = x - a, av = x - bv;
+    y = (a - av) + (b - bv);
+}
+inline void split(double a, double& high, double& low) {
+    const double c = 134217729.0 * a;  // 2^27 + 1
+    high = c - (c - a);
+    low = a - high;
+}
+inline void two_product(double a, double b, double& x, double& y) {
+    x = a * b;
+    double ah, al, bh, bl;
+    split(a, ah, al);
+    split(b, bh, bl);
+    y = al * bl - (((x - ah * bh) - al * bh) - ah * bl);
+}
+
+struct Number {
+    std::array<double, 96> c;  // at most 80 components are needed below
+    std::size_t n = 0;
+};
+
+/// e + b (grow-expansion with zero elimination), in place: the error terms never get
+/// ahead of the components still to be read.
+inline void add(Number& e, double b) {
+    double q = b;
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < e.n; ++i) {
+        double sum, error;
+        two_sum(q, e.c[i], sum, error);
+        q = sum;
+        if (error != 0.0) e.c[out++] = error;
+    }
+    if (q != 0.0 || out == 0) e.c[out++] = q;
+    e.n = out;
+}
+inline void add(Number& e, const Number& f) {
+    for (std::size_t i = 0; i < f.n; ++i) add(e, f.c[i]);
+}
+/// e · b (scale-expansion).
+inline Number scale(const Number& e, double b) {
+    Number h;
+    for (std::size_t i = 0; i < e.n; ++i) {
+        double product, error;
+        two_product(e.c[i], b, product, error);
+        add(h, error);
+        add(h, product);
+    }
+    return h;
+}
+inline Number difference(double a, double b) {
+    Number d;
+    add(d, a);
+    add(d, -b);
+    return d;
+}
+inline Number product(const Number& e, const Number& f) {
+    Number h;
+    for (std::size_t i = 0; i < f.n; ++i) add(h, scale(e, f.c[i]));
+    return h;
+}
+inline Number negated(Number e) {
+    for (std::size_t i = 0; i < e.n; ++i) e.c[i] = -e.c[i];
+    return e;
+}
+inline int sign(const Number& e) {
+    for (std::size_t i = e.n; i-- > 0;)
+        if (e.c[i] != 0.0) return e.c[i] > 0 ? 1 : -1;
+    return 0;
+}
+/// The orientation determinant of three points given in doubles, exactly.
+inline Number determinant(const Point& p, const Point& q, const Point& r) {
+    Number left = product(difference(q.x(), p.x()), difference(r.y(), p.y()));
+    add(left, negated(product(difference(q.y(), p.y()), difference(r.x(), p.x()))));
+    return left;
+}
+
+}  // namespace expansion
+
+/// orient(s, u, w) for s = a + t·(b − a) and plain u, w, exactly: the determinant is
+/// affine in s, A + t·(B − A) with A, B the determinants at a and b.
+inline Orientation orient_site_exactly(const XP& s, const XP& u, const XP& w) {
+    using namespace expansion;
+    const Number at_a = determinant(s.a, u.a, w.a), at_b = determinant(s.b, u.a, w.a);
+    Number slope = at_b;
+    add(slope, negated(at_a));
+    Number det = scale(slope, s.t);
+    add(det, at_a);
+    const int sg = sign(det);
+    return sg > 0 ? CGAL::LEFT_TURN : (sg < 0 ? CGAL::RIGHT_TURN : CGAL::COLLINEAR);
+}
+
 inline Orientation orient(const XP& p, const XP& q, const XP& r) {
     if (p.plain() && q.plain() && r.plain()) return orient_plain(p.a, q.a, r.a);
     // Two points the same (as given): collinear, before any arithmetic (the filters below
@@ -140,6 +241,10 @@ inline Orientation orient(const XP& p, const XP& q, const XP& r) {
             if (det < -bound) return CGAL::RIGHT_TURN;
         }
     }
+    // One site and two plain points: exactly, on expansions.
+    if (!p.plain() && q.plain() && r.plain()) return orient_site_exactly(p, q, r);
+    if (p.plain() && !q.plain() && r.plain()) return orient_site_exactly(q, r, p);
+    if (p.plain() && q.plain() && !r.plain()) return orient_site_exactly(r, p, q);
     const Point* ps[2] = {&p.a, &p.b};
     const Point* qs[2] = {&q.a, &q.b};
     const Point* rs[2] = {&r.a, &r.b};

@@ -244,6 +244,12 @@ struct Planner::Impl {
     /// Sets the join up for a point in an area; lazy when the area has convex cells that
     /// hold the point (point robots), else every path now (TraversalCosts::from_point).
     void prepare_join(Join& join, AreaIndex area, LocalPoint point) const;
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+    /// The shortest path inside one leaf between two sites (i, j: their passage positions,
+    /// when they are crossings): string pulling through the area's cells, else the costs'
+    /// free space. Empty when there is none.
+    std::vector<LocalPoint> area_path(AreaIndex area, const geometry::Site& from, const geometry::Site& to,
+                                      std::size_t i = npos, std::size_t j = npos) const;
     mutable std::vector<geometry::Portal> join_portals;
     mutable LocalPoint target;
     mutable double target_z = 0.0, query_start_z = 0.0;
@@ -1271,7 +1277,8 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
             leg.area = hop.area;
             leg.enter = t->passages[hop.i];
             leg.exit = t->passages[hop.j];
-            leg.points = t->has_paths() ? t->path(hop.i, hop.j) : costs.path(hop.area, hop.i, hop.j);
+            leg.points = t->has_paths() ? t->path(hop.i, hop.j) : area_path(hop.area, t->crossing_sites[hop.i],
+                                                                             t->crossing_sites[hop.j], hop.i, hop.j);
             leg.enter_site = t->crossing_sites[hop.i];
             leg.exit_site = t->crossing_sites[hop.j];
             leg.z_enter = z[leg.enter];
@@ -1311,8 +1318,8 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     }
     for (std::size_t k = 0; k < merged.size(); ++k) {
         if (!joined[k]) continue;
-        if (auto path = costs.shortest_path(merged[k].area, merged[k].enter_site, merged[k].exit_site))
-            merged[k].points = std::move(path->points);
+        auto path = area_path(merged[k].area, merged[k].enter_site, merged[k].exit_site);
+        if (!path.empty()) merged[k].points = std::move(path);
     }
     legs = std::move(merged);
     // Unrefined length from the legs, then refinement, then time from the final legs.
@@ -1385,6 +1392,31 @@ const geometry::ConvexCells* Planner::Impl::convex_cells(AreaIndex area) const {
         }
     }
     return cell_tables[area].get();
+}
+
+std::vector<LocalPoint> Planner::Impl::area_path(AreaIndex area, const geometry::Site& from, const geometry::Site& to,
+                                                 std::size_t i, std::size_t j) const {
+    // Through the area's convex cells when it has them (a few portals), else the
+    // visibility graph.
+    if (const auto* cells = model->radius_m() == 0.0 ? convex_cells(area) : nullptr) {
+        const std::int32_t known_from = i != npos ? crossing_cell[area][i] : -1;
+        const std::int32_t known_to = j != npos ? crossing_cell[area][j] : -1;
+        const auto a = known_from >= 0 ? std::optional<std::uint32_t>(known_from) : cells->locate(from);
+        const auto b = known_to >= 0 ? std::optional<std::uint32_t>(known_to) : cells->locate(to);
+        if (a && b) {
+            join_portals.clear();
+            cells->append_portals(*a, *b, join_portals);
+            if (const auto pulled = geometry::pull_string(from, join_portals, to, {})) {
+                std::vector<LocalPoint> points;
+                points.reserve(pulled->corners.size());
+                for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
+                return points;
+            }
+        }
+    }
+    if (i != npos && j != npos) return costs.path(area, i, j);
+    if (auto path = costs.shortest_path(area, from, to)) return std::move(path->points);
+    return {};
 }
 
 void Planner::Impl::prepare_join(Join& join, AreaIndex area, LocalPoint point) const {
