@@ -411,6 +411,7 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
         return equal(exact_of(a), exact_of(b));
     };
     FunnelPath path;
+    path.corners.reserve(16);
     path.corners.push_back({start, 0});
     Ref last_corner{0, true};
     const auto add_corner = [&](Ref c) {

@@ -144,6 +144,7 @@ struct Planner::Impl {
     std::vector<double> size_m2;
     std::vector<geometry::Box> area_box;  // per area, for point location
     std::vector<std::uint32_t> component;        // of the usable passage graph, per leaf
+    std::vector<std::size_t> component_size_of;  // leaves per component (indexed by component)
 
     // Per passage.
     std::vector<double> z, level;
@@ -552,8 +553,9 @@ void Planner::Impl::build_components() {
         up[find(a)] = find(b);
     }
     component.assign(na, none);
+    component_size_of.assign(na, 0);
     for (AreaIndex a = 0; a < na; ++a)
-        if (table[a]) component[a] = find(a);
+        if (table[a]) ++component_size_of[component[a] = find(a)];
 }
 
 void Planner::Impl::build_index() {
@@ -1194,7 +1196,9 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
             if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
         }
     }
-    const std::size_t expanded = run_search(hierarchical);
+    // Different components of the passage graph (a superset of what connects them): no
+    // route, and no need to search the start's component to its end.
+    const std::size_t expanded = component[sa] == component[ga] ? run_search(hierarchical) : 0;
     result.expanded = expanded;
     if (stamp[goal_node] != gen || !std::isfinite(g[goal_node])) {
         // A lazy join reaches every crossing in its (simple) polygon, and the costs depend
@@ -1210,11 +1214,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         if (!start_connected && sa != ga) {
             m << "the start cannot reach any usable passage of " << describe_area(*graph, sa);
         } else {
-            const auto component_size = [&](AreaIndex a) {
-                std::size_t count = 0;
-                for (AreaIndex x = 0; x < component.size(); ++x) count += component[x] == component[a];
-                return count;
-            };
+            const auto component_size = [&](AreaIndex a) { return component_size_of[component[a]]; };
             m << "no route from " << describe_area(*graph, sa) << " to " << describe_area(*graph, ga);
             if (component[sa] != component[ga]) {
                 m << ": they are in different components of the passage graph (the start's has "

@@ -486,9 +486,9 @@ bool funnel_corridor(const model::AreaGraph& graph, std::vector<Leg>& legs, cons
     for (const auto& run : runs) after += run.length;
     if (!(after <= before + 1e-9 * std::max(1.0, before))) return false;
     moved = 0;
-    for (const auto& run : runs) {
+    for (auto& run : runs) {
         for (std::size_t m = run.first; m <= run.last; ++m) {
-            legs[m].points = run.points[m - run.first];
+            legs[m].points = std::move(run.points[m - run.first]);
             if (m > run.first) {
                 const Site& site = run.sites[m - run.first - 1];
                 const Site& old = legs[m].enter_site;

@@ -84,7 +84,7 @@ std::vector<std::pair<PlacePoint, PlacePoint>> reference_queries(const osmag::mo
 /// Times every query once per iteration; reports median and p99 in microseconds.
 void time_queries(benchmark::State& state, const osmag::planning::Planner& planner,
                   const std::vector<std::pair<PlacePoint, PlacePoint>>& queries, osmag::planning::SearchMode mode) {
-    std::vector<double> micros;
+    std::vector<double> micros, found_micros;
     std::size_t found = 0, expanded = 0, funnel = 0, descent = 0;
     for (auto _ : state) {
         for (const auto& [s, g] : queries) {
@@ -92,6 +92,7 @@ void time_queries(benchmark::State& state, const osmag::planning::Planner& plann
             const auto r = planner.plan(s, g, mode);
             micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
             found += r.found;
+            if (r.found) found_micros.push_back(micros.back());
             expanded += r.expanded;
             funnel += r.refinement == osmag::planning::Refinement::funnel;
             descent += r.refinement == osmag::planning::Refinement::descent;
@@ -102,6 +103,12 @@ void time_queries(benchmark::State& state, const osmag::planning::Planner& plann
     std::sort(micros.begin(), micros.end());
     state.counters["median_us"] = micros[micros.size() / 2];
     state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
+    // The same over the queries that found a route (the others end at the component test).
+    if (!found_micros.empty()) {
+        std::sort(found_micros.begin(), found_micros.end());
+        state.counters["found_median_us"] = found_micros[found_micros.size() / 2];
+        state.counters["found_p99_us"] = found_micros[std::min(found_micros.size() - 1, found_micros.size() * 99 / 100)];
+    }
     state.counters["found_share"] = static_cast<double>(found) / static_cast<double>(micros.size());
     state.counters["queries"] = static_cast<double>(queries.size());
     state.counters["expanded_mean"] = static_cast<double>(expanded) / static_cast<double>(micros.size());
