@@ -1337,7 +1337,8 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     if (options.refine && legs.size() > 1 && model->radius_m() == 0.0)
         refine_corridor(
             *graph, legs, [this](AreaIndex a) { return costs.free_space(a); },
-            [this](AreaIndex a) { return convex_cells(a); }, &result.refinement);
+            options.funnel ? ConvexCellsOf([this](AreaIndex a) { return convex_cells(a); }) : ConvexCellsOf(),
+            &result.refinement);
     double time = 0.0;
     for (const auto& leg : legs) {
         time += model->segment_time(*graph, leg.area, {length_2d(leg.points), leg.z_exit - leg.z_enter});
@@ -1426,7 +1427,7 @@ void Planner::Impl::prepare_join(Join& join, AreaIndex area, LocalPoint point) c
     join.lazy = false;
     join.paths.assign(t->size(), std::nullopt);
     join.measured.assign(t->size(), 0);
-    if (model->radius_m() == 0.0) {
+    if (options.lazy_joins && model->radius_m() == 0.0) {
         if (const auto* cells = convex_cells(area)) {
             if (const auto c = cells->locate(geometry::Site::point(point))) {
                 join.lazy = true;

@@ -1,9 +1,12 @@
 #include "planning_support.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
+#include "osmag/costs/traversal_costs.hpp"
 #include "osmag/geometry/polygon.hpp"
 #include "osmag/geometry/shortest_path.hpp"
 #include "osmag/io/reader.hpp"
@@ -113,6 +116,24 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
     // A leg's end on a passage: exactly on one of the passage's segments (a point of the
     // segment given by its two nodes and a parameter, or a double that lies on it), or the
     // passage's crossing point. Its rounding must be the leg's first / last point.
+    // A crossing the costs snapped onto a wall of the area (its midpoint was a few
+    // millimetres outside, costs.crossing_point_snapped): exactly on an edge of the ring,
+    // within the costs' snap distance of the passage.
+    const auto snapped_onto_wall = [&](const model::Passage& passage, const geometry::Site& site, model::AreaIndex area) {
+        const auto& ring = graph.area(area).polygon;
+        bool edge = false;
+        for (std::size_t i = 0; i < ring.size() && !edge; ++i) {
+            const auto& u = ring[i];
+            const auto& v = ring[(i + 1) % ring.size()];
+            edge = (site.a == u && site.b == v) || (site.a == v && site.b == u);
+        }
+        if (!edge || !(site.t >= 0.0 && site.t <= 1.0)) return false;
+        double distance = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 1; k < passage.points.size(); ++k)
+            distance = std::min(distance, geometry::distance_to_segment(passage.points[k - 1], passage.points[k],
+                                                                        site.approximate()));
+        return distance <= costs::CostOptions{}.snap_distance;
+    };
     const auto site_on_passage = [&](model::PassageIndex p, const geometry::Site& site, model::LocalPoint point,
                                      std::size_t leg) {
         const auto& passage = graph.passage(p);
@@ -134,9 +155,14 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
         for (std::size_t k = 1; k < passage.points.size(); ++k)
             segment = segment || (site.a == passage.points[k - 1] && site.b == passage.points[k]) ||
                       (site.b == passage.points[k - 1] && site.a == passage.points[k]);
-        if (!on || !segment)
-            problems.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
-                               " at a point not on the passage");
+        if ((!on || !segment) && !snapped_onto_wall(passage, site, result.legs[leg].area)) {
+            std::ostringstream m;
+            m.precision(17);
+            m << "leg " << leg << " meets passage " << passage.ref().str() << " at a point not on the passage: ("
+              << site.a.x << ", " << site.a.y << ") (" << site.b.x << ", " << site.b.y << ") t " << site.t;
+            for (const auto& q : passage.points) m << " node (" << q.x << ", " << q.y << ")";
+            problems.push_back(m.str());
+        }
         return site;
     };
     for (std::size_t k = 0; k < result.legs.size(); ++k) {
@@ -186,10 +212,21 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
             const bool joins = (passage.from.target == before.area && passage.to.target == leg.area) ||
                                (passage.to.target == before.area && passage.from.target == leg.area);
             if (!joins) problems.push_back(name + ": passage " + passage.ref().str() + " does not join the two areas");
-            if (!(before.points.back() == leg.points.front()))
-                problems.push_back(name + ": does not begin where the previous leg ends");
             const auto& a = before.exit_site;
             const auto& b = leg.enter_site;
+            // The costs may have snapped the crossing onto each area's wall (a passage drawn
+            // a few millimetres off the shared boundary): the route steps across the doorway
+            // between the two, within the snap distance of the passage each.
+            const bool step_across = snapped_onto_wall(passage, a, before.area) || snapped_onto_wall(passage, b, leg.area);
+            const auto gap = std::hypot(before.points.back().x - leg.points.front().x,
+                                        before.points.back().y - leg.points.front().y);
+            if (step_across) {
+                if (!(gap <= 2 * costs::CostOptions{}.snap_distance))
+                    problems.push_back(name + ": steps " + number(gap) + " m across passage " + passage.ref().str());
+                continue;
+            }
+            if (!(before.points.back() == leg.points.front()))
+                problems.push_back(name + ": does not begin where the previous leg ends");
             if (!(a.a == b.a && a.b == b.b && a.t == b.t) && !(a.is_point() && b.is_point()))
                 problems.push_back(name + ": its exact entry is not the previous leg's exact exit");
         }

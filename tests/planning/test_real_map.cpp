@@ -257,3 +257,53 @@ TEST_CASE("real map: landmarks and skipped dead-end doors change no cost, only t
     CHECK(routes > 50);
     CHECK(expanded_alt < expanded_plain);
 }
+
+TEST_CASE("real map: lazy joins and the funnel agree with measured joins and the descent", "[planning][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto& graph = map->graph;
+    const auto model = planning::make_cost_model(*planning::builtin_profile("pedestrian"));
+    planning::PlannerOptions reference_options;
+    reference_options.lazy_joins = false;
+    reference_options.funnel = false;
+    const planning::Planner reference(graph, model, reference_options);
+    const planning::Planner planner(graph, model);
+    std::mt19937 random(17);
+    const auto pick = [&]() {
+        for (;;) {
+            const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
+            if (area.polygon.size() < 3 || area.levels.empty()) continue;
+            const auto u = area.polygon[random() % area.polygon.size()];
+            const auto v = area.polygon[random() % area.polygon.size()];
+            const PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
+            if (planner.locate(p).found) return p;
+        }
+    };
+    std::size_t routes = 0, shorter = 0, by_funnel = 0, refined = 0;
+    for (int q = 0; q < 400; ++q) {
+        const auto s = pick(), g = pick();
+        const auto want = reference.plan(s, g);
+        const auto got = planner.plan(s, g);
+        REQUIRE(want.found == got.found);
+        REQUIRE(want.reason == got.reason);
+        if (!want.found) continue;
+        ++routes;
+        // The same search costs with joins measured lazily or all at once.
+        REQUIRE(got.cost == Approx(want.cost).epsilon(1e-9));
+        // The funnel's path is the exact shortest through the corridor: never longer than
+        // the descent's.
+        REQUIRE(got.length_m <= want.length_m + 1e-6);
+        shorter += got.length_m < want.length_m - 1e-6;
+        if (got.legs.size() > 1) {
+            ++refined;
+            by_funnel += got.refinement == planning::Refinement::funnel;
+        }
+        const auto problems = test::path_problems(graph, got, s, g);
+        INFO((problems.empty() ? std::string() : problems.front()));
+        REQUIRE(problems.empty());
+    }
+    CHECK(routes > 150);
+    CHECK(refined > 100);
+    CHECK(by_funnel == refined);  // no corridor of the real map needs the fallback
+    WARN("funnel shorter than the descent on " << shorter << " of " << routes << " routes");
+}

@@ -122,6 +122,15 @@ struct PlannerOptions {
     /// (CostModel::segment_cost's triangle inequality makes that exact). false: search
     /// every door (a reference for tests, or a CostModel without that property).
     bool skip_dead_ends = true;
+    /// Join the start and the goal to their areas' passages lazily: each join enters the
+    /// search with its straight-line cost (a lower bound: CostModel::segment_cost grows
+    /// with the length) and is measured exactly, by string pulling through the area's
+    /// convex cells, only when the search pops it. false: measure every join first
+    /// (TraversalCosts::from_point). Either way the search returns the same costs.
+    bool lazy_joins = true;
+    /// Refine by the funnel over the corridor's convex cells; false: by the coordinate
+    /// descent that is otherwise only the fallback (a reference for tests).
+    bool funnel = true;
 };
 
 /// Counts for `osmag plan --stats` and the benchmarks.
