@@ -397,13 +397,13 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
     const auto special = [&](std::size_t i) { return (i == 0 && !start_plain) || (i == n + 1 && !goal_plain); };
     const auto exact_of = [&](Ref a) { return a.i == 0 ? start_point : a.i == n + 1 ? goal_point : make_point(at(a)); };
     // Orientation sign (+1 left turn, −1 right turn, 0 collinear), exact.
-    const auto turn = [&](Ref a, Ref b, Ref c) __attribute__((always_inline)) {
+    const auto turn = [&](Ref a, Ref b, Ref c) {
         if (all_plain || (!special(a.i) && !special(b.i) && !special(c.i)))
             return orientation_sign(at(a), at(b), at(c));
         const auto o = orient(exact_of(a), exact_of(b), exact_of(c));
         return o == CGAL::LEFT_TURN ? 1 : (o == CGAL::RIGHT_TURN ? -1 : 0);
     };
-    const auto same = [&](Ref a, Ref b) __attribute__((always_inline)) {
+    const auto same = [&](Ref a, Ref b) {
         if (all_plain || (!special(a.i) && !special(b.i))) {
             const LocalPoint p = at(a), q = at(b);
             return p.x == q.x && p.y == q.y;
@@ -543,17 +543,20 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
     XP previous = make_point(corners[0].site);
     std::size_t previous_index = corners[0].portal;
     bool previous_rounded = false;  // a computed crossing point: not on the corners' segment exactly
+    // Moves on to corner c; false when the piece to it starts at a rounded crossing point
+    // that puts it outside the sleeve.
+    const auto reach_corner = [&](std::size_t c) {
+        const XP corner = make_point(corners[c].site);
+        if (previous_rounded && !passes(previous, corner, previous_index, corners[c].portal)) return false;
+        previous = corner;
+        previous_index = corners[c].portal;
+        previous_rounded = false;
+        return true;
+    };
     for (const std::size_t wanted : crossings_of) {
         const std::size_t j = wanted + 1;
-        while (k + 1 < corners.size() && corners[k + 1].portal <= j) {
-            ++k;
-            // The piece up to this corner, when it starts at a crossing point.
-            const XP corner = make_point(corners[k].site);
-            if (previous_rounded && !passes(previous, corner, previous_index, corners[k].portal)) return std::nullopt;
-            previous = corner;
-            previous_index = corners[k].portal;
-            previous_rounded = false;
-        }
+        while (k + 1 < corners.size() && corners[k + 1].portal <= j)
+            if (!reach_corner(++k)) return std::nullopt;
         FunnelCrossing crossing;
         crossing.corner = k;
         if (corners[k].portal == j) {
@@ -613,13 +616,8 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
         previous_rounded = rounded;
         path.crossings.push_back(crossing);
     }
-    for (++k; k < corners.size(); ++k) {
-        const XP corner = make_point(corners[k].site);
-        if (previous_rounded && !passes(previous, corner, previous_index, corners[k].portal)) return std::nullopt;
-        previous = corner;
-        previous_index = corners[k].portal;
-        previous_rounded = false;
-    }
+    for (++k; k < corners.size(); ++k)
+        if (!reach_corner(k)) return std::nullopt;
     return path;
 }
 

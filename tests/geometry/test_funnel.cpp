@@ -9,6 +9,7 @@
 #include "osmag/geometry/funnel.hpp"
 #include "osmag/geometry/polygon.hpp"
 #include "osmag/geometry/shortest_path.hpp"
+#include "random_polygons.hpp"
 
 using osmag::geometry::FunnelPath;
 using osmag::geometry::PointLocation;
@@ -17,21 +18,9 @@ using osmag::geometry::ConvexCells;
 using osmag::geometry::Portal;
 using osmag::geometry::Site;
 using osmag::model::LocalPoint;
+using osmag::test::random_star;
 
 namespace {
-
-/// A star-shaped (hence simple) polygon with integer vertices: many reflex vertices, and
-/// exact collinearities from the integer grid.
-std::vector<LocalPoint> random_star(std::mt19937& rng, int vertices) {
-    std::uniform_real_distribution<double> radius(5.0, 60.0);
-    std::vector<LocalPoint> ring;
-    for (int i = 0; i < vertices; ++i) {
-        const double angle = 2 * M_PI * i / vertices;
-        const double r = radius(rng);
-        ring.push_back({std::round(r * std::cos(angle)), std::round(r * std::sin(angle))});
-    }
-    return ring;
-}
 
 double distance(LocalPoint a, LocalPoint b) { return std::hypot(a.x - b.x, a.y - b.y); }
 

@@ -10,26 +10,15 @@
 #include <random>
 
 #include "osmag/geometry/shortest_path.hpp"
+#include "random_polygons.hpp"
 
 using osmag::geometry::PointLocation;
 using osmag::geometry::PolygonShortestPaths;
 using osmag::geometry::Site;
 using osmag::model::LocalPoint;
+using osmag::test::random_star;
 
 namespace {
-
-/// A star-shaped (hence simple) polygon with integer vertices around (0, 0): long thin
-/// spikes and deep notches give many reflex vertices and long diagonal edges.
-std::vector<LocalPoint> random_star(std::mt19937& rng, int vertices) {
-    std::uniform_real_distribution<double> radius(5.0, 60.0);
-    std::vector<LocalPoint> ring;
-    for (int i = 0; i < vertices; ++i) {
-        const double angle = 2 * M_PI * i / vertices;
-        const double r = radius(rng);
-        ring.push_back({std::round(r * std::cos(angle)), std::round(r * std::sin(angle))});
-    }
-    return ring;
-}
 
 /// Query sites: vertices, exact edge midpoints and quarter points (on the boundary), and
 /// integer points (inside or outside).

@@ -53,6 +53,19 @@ std::string queries_path(const std::string& map_path) {
     return map_path.substr(0, map_path.size() - 4) + ".queries.csv";
 }
 
+/// A random place: a random vertex of a random leaf pulled 30% towards another of its
+/// vertices, kept when the planner locates it.
+PlacePoint random_place(const model::AreaGraph& graph, const planning::Planner& planner, std::mt19937& random) {
+    for (;;) {
+        const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
+        if (area.polygon.size() < 3 || area.levels.empty()) continue;
+        const auto u = area.polygon[random() % area.polygon.size()];
+        const auto v = area.polygon[random() % area.polygon.size()];
+        const PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
+        if (planner.locate(p).found) return p;
+    }
+}
+
 }  // namespace
 
 TEST_CASE("real map: the 22 reference queries", "[planning][real]") {
@@ -234,17 +247,8 @@ TEST_CASE("real map: landmarks and skipped dead-end doors change no cost, only t
     std::mt19937 random(5);
     std::size_t expanded_plain = 0, expanded_alt = 0, routes = 0;
     for (int q = 0; q < 200; ++q) {
-        const auto pick = [&]() {
-            for (;;) {
-                const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
-                if (area.polygon.size() < 3 || area.levels.empty()) continue;
-                const auto u = area.polygon[random() % area.polygon.size()];
-                const auto v = area.polygon[random() % area.polygon.size()];
-                const PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
-                if (reference.locate(p).found) return p;
-            }
-        };
-        const auto s = pick(), g = pick();
+        const auto s = random_place(graph, reference, random);
+        const auto g = random_place(graph, reference, random);
         const auto want = reference.plan(s, g, planning::SearchMode::flat);
         const auto got = planner.plan(s, g, planning::SearchMode::flat);
         REQUIRE(want.found == got.found);
@@ -269,19 +273,10 @@ TEST_CASE("real map: lazy joins and the funnel agree with measured joins and the
     const planning::Planner reference(graph, model, reference_options);
     const planning::Planner planner(graph, model);
     std::mt19937 random(17);
-    const auto pick = [&]() {
-        for (;;) {
-            const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
-            if (area.polygon.size() < 3 || area.levels.empty()) continue;
-            const auto u = area.polygon[random() % area.polygon.size()];
-            const auto v = area.polygon[random() % area.polygon.size()];
-            const PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
-            if (planner.locate(p).found) return p;
-        }
-    };
     std::size_t routes = 0, shorter = 0, by_funnel = 0, refined = 0;
     for (int q = 0; q < 400; ++q) {
-        const auto s = pick(), g = pick();
+        const auto s = random_place(graph, planner, random);
+        const auto g = random_place(graph, planner, random);
         const auto want = reference.plan(s, g);
         const auto got = planner.plan(s, g);
         REQUIRE(want.found == got.found);

@@ -33,7 +33,9 @@ public:
                                                PassageIndex passage) const = 0;
     /// Cost of travelling `segment` inside `area`, or nullopt when impossible (a climb the
     /// robot cannot make). Must be >= lower_bound_per_metre() · 3D length of the segment,
-    /// and must obey the triangle inequality inside one area: going from passage u to w via
+    /// must not decrease when horizontal_m grows with rise_m fixed (the planner joins the
+    /// start and goal with the straight line first: PlannerOptions::lazy_joins), and must
+    /// obey the triangle inequality inside one area: going from passage u to w via
     /// a third passage v of the same area is never cheaper (nor possible when u → w is
     /// not) — true of any cost that grows at least linearly with the lengths and climbs,
     /// like the built-in profiles. The planner relies on it to skip doors into dead-end
