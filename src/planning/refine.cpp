@@ -1,7 +1,7 @@
 // Path refinement. The main method pulls a string through the corridor's convex cells (the
 // funnel algorithm, geometry/funnel.hpp); a coordinate descent over the crossing
 // parameters is the fallback for corridors the funnel cannot take (an area without
-// convex cells, a passage that is not one straight stretch of both walls).
+// convex cells).
 //
 // The descent:
 // Simple polygons are CAT(0): the geodesic distance between points moving on two segments

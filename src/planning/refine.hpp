@@ -27,12 +27,13 @@ using ConvexCellsOf = std::function<const geometry::ConvexCells*(AreaIndex)>;
 ///
 /// Main method: the funnel algorithm over the convex cells of the corridor (each area's
 /// cells between its entry and exit, glued at the passages), exact and
-/// O(cells crossed). A passage whose two areas lie on the same side of it (a fold: an
-/// inter-floor passage between wells drawn one above the other) splits the string; its
-/// crossing moves by a one-dimensional descent with exact strings on both sides.
-/// Fallback (`descend_corridor`, when an area has no convex cells or a passage is not one
-/// edge of both cell_tables, or a rounded crossing point would leave the sleeve): the
-/// coordinate descent described below. `method` (optional) reports which one answered.
+/// O(cells crossed). Some crossings split the string and move by a one-dimensional
+/// descent, with exact strings on both sides: a fold (a passage whose two areas lie on the
+/// same side of it, or a leg that leaves its area through the edge it came in by: lift
+/// doors of two floors on one segment) and a passage that is not one edge of both areas'
+/// cells. Fallback (`descend_corridor`, when an area has no convex cells, `cells_of` is
+/// empty, or a rounded crossing point would leave the sleeve): the coordinate descent
+/// described below. `method` (optional) reports which one answered.
 ///
 /// The descent moves each crossing along its (two-node) passage to shorten the total 2D
 /// length: for one crossing, with the path's last corner u before it

@@ -1,10 +1,10 @@
-// String pulling through a corridor of triangles: the exact shortest path through a sleeve
-// (a chain of triangles glued along their shared edges, the portals), by the funnel
-// algorithm. A polygon is cells_built once (ConvexCells); a corridor through
-// several polygons glued along passages is the concatenation of each polygon's portals
-// and the passages between them. Every decision uses exact predicates on the doubles given
-// (and on the exact points a + t·(b − a) of Site), so the result is the geodesic of the
-// sleeve, corner for corner, with no tolerance.
+// String pulling through a corridor of convex cells: the exact shortest path through a
+// sleeve (a chain of convex cells glued along their shared edges, the portals), by the
+// funnel algorithm. A polygon is cut into convex cells once (ConvexCells); a corridor
+// through several polygons glued along passages is the concatenation of each polygon's
+// portals and the passages between them. Every decision uses exact predicates on the
+// doubles given (and on the exact points a + t·(b − a) of Site), so the result is the
+// geodesic of the sleeve, corner for corner, with no tolerance.
 // CGAL stays in the .cpp files: this header is plain doubles.
 #pragma once
 

@@ -140,7 +140,7 @@ struct PlannerStats {
     std::size_t edges = 0;               ///< directed passage-graph edges
     std::size_t hierarchy_areas = 0;     ///< non-leaf areas with a boundary table
     std::size_t boundary_pairs = 0;      ///< entries of those tables
-    std::size_t cell_areas = 0;  ///< leaves cells_built for refinement
+    std::size_t cell_areas = 0;  ///< leaves cut into convex cells (joins and refinement)
     double costs_ms = 0.0, graph_ms = 0.0, hierarchy_ms = 0.0, cells_ms = 0.0;
 };
 
