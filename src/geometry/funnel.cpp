@@ -35,7 +35,6 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds,
 Point to_point(LocalPoint p) { return {p.x, p.y}; }
 
 bool same(LocalPoint a, LocalPoint b) { return a.x == b.x && a.y == b.y; }
-bool same_point(LocalPoint a, LocalPoint b) { return same(a, b); }
 
 bool less(LocalPoint a, LocalPoint b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
@@ -366,6 +365,19 @@ void ConvexCells::append_portals(std::uint32_t from, std::uint32_t to, std::vect
     for (auto it = descent.rbegin(); it != descent.rend(); ++it) portals.push_back(down(*it));
 }
 
+std::optional<std::vector<LocalPoint>> ConvexCells::shortest_path(const Site& from, std::uint32_t from_cell,
+                                                                  const Site& to, std::uint32_t to_cell) const {
+    thread_local std::vector<Portal> portals;
+    portals.clear();
+    append_portals(from_cell, to_cell, portals);
+    const auto pulled = pull_string(from, portals, to, {});
+    if (!pulled) return std::nullopt;
+    std::vector<LocalPoint> points;
+    points.reserve(pulled->corners.size());
+    for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
+    return points;
+}
+
 // --- String pulling ---------------------------------------------------------------------------
 
 std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Portal>& portals, const Site& goal,
@@ -403,7 +415,7 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
         const auto o = orient(exact_of(a), exact_of(b), exact_of(c));
         return o == CGAL::LEFT_TURN ? 1 : (o == CGAL::RIGHT_TURN ? -1 : 0);
     };
-    const auto same = [&](Ref a, Ref b) {
+    const auto coincide = [&](Ref a, Ref b) {
         if (all_plain || (!special(a.i) && !special(b.i))) {
             const LocalPoint p = at(a), q = at(b);
             return p.x == q.x && p.y == q.y;
@@ -415,7 +427,7 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
     path.corners.push_back({start, 0});
     Ref last_corner{0, true};
     const auto add_corner = [&](Ref c) {
-        if (same(c, last_corner)) {
+        if (coincide(c, last_corner)) {
             // The same point again: it is an end point of this portal too.
             if (path.corners.size() > 1) path.corners.back().portal = c.i;
             return;
@@ -430,12 +442,12 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
     // chain would not bend around it; a chain popped down to the apex is checked against
     // the other chain, whose points then become corners while the new point passes them.
     // Every point enters and leaves once: O(n) orientation tests.
-    thread_local std::vector<Ref> funnel;
-    funnel.assign(2 * (n + 2) + 2, Ref{0, true});
+    thread_local std::vector<Ref> funnel;  // written before read: no need to clear it
+    if (funnel.size() < 2 * (n + 2) + 2) funnel.resize(2 * (n + 2) + 2, Ref{0, true});
     std::size_t lo = n + 2, hi = n + 3, apex = n + 2;
     funnel[apex] = Ref{0, true};
     const auto add_left = [&](Ref l) {
-        if (same(l, funnel[lo])) return;  // the same point as the tail (a fan around it)
+        if (coincide(l, funnel[lo])) return;  // the same point as the tail (a fan around it)
         while (lo < apex && turn(funnel[lo + 1], funnel[lo], l) <= 0) ++lo;
         if (lo == apex) {
             while (apex + 1 < hi && turn(funnel[apex], funnel[apex + 1], l) < 0) {
@@ -447,7 +459,7 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
         funnel[--lo] = l;
     };
     const auto add_right = [&](Ref r) {
-        if (same(r, funnel[hi - 1])) return;
+        if (coincide(r, funnel[hi - 1])) return;
         while (hi - 1 > apex && turn(funnel[hi - 2], funnel[hi - 1], r) >= 0) --hi;
         if (hi - 1 == apex) {
             while (apex > lo && turn(funnel[apex], funnel[apex - 1], r) > 0) {
@@ -469,6 +481,8 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
     path.corners.back().site = goal;
     path.corners.back().portal = n + 1;
 
+    if (crossings_of.empty()) return path;
+
     thread_local std::vector<XP> left_points, right_points;
     auto& left_xp = left_points;
     auto& right_xp = right_points;
@@ -486,7 +500,7 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
     // corners to it could then miss that end point on the wrong side: such end points
     // become corners too (a straight angle: the length is the same), on the segments that
     // hold a requested crossing.
-    if (!crossings_of.empty()) {
+    {
         std::vector<FunnelCorner> with;
         with.reserve(path.corners.size() + 4);
         std::size_t w = 0;
@@ -573,11 +587,11 @@ std::optional<FunnelPath> pull_string(const Site& start, const std::vector<Porta
             const Site& at = corners[k].site;
             if (at.is_point()) {
                 const LocalPoint x = at.approximate();
-                if (same_point(x, l.approx)) return 0.0;
-                if (same_point(x, r.approx)) return 1.0;
+                if (same(x, l.approx)) return 0.0;
+                if (same(x, r.approx)) return 1.0;
             }
-            if (same_point(at.a, l.approx) && same_point(at.b, r.approx)) return at.t;
-            if (same_point(at.a, r.approx) && same_point(at.b, l.approx) && at.t == 0.5) return 0.5;
+            if (same(at.a, l.approx) && same(at.b, r.approx)) return at.t;
+            if (same(at.a, r.approx) && same(at.b, l.approx) && at.t == 0.5) return 0.5;
             rounded = true;
             const double dx = r.approx.x - l.approx.x, dy = r.approx.y - l.approx.y, d2 = dx * dx + dy * dy;
             return d2 > 0 ? std::clamp(((p.approx.x - l.approx.x) * dx + (p.approx.y - l.approx.y) * dy) / d2, 0.0, 1.0)

@@ -251,7 +251,6 @@ struct Planner::Impl {
     /// free space. Empty when there is none.
     std::vector<LocalPoint> area_path(AreaIndex area, const geometry::Site& from, const geometry::Site& to,
                                       std::size_t i = npos, std::size_t j = npos) const;
-    mutable std::vector<geometry::Portal> join_portals;
     mutable LocalPoint target;
     mutable double target_z = 0.0, query_start_z = 0.0;
     mutable std::vector<char> goal_exact;  // per passage: goal_cost is exact (else a lower bound)
@@ -1059,15 +1058,11 @@ void Planner::Impl::measure_link(const QueueItem& item) const {
             return;
         }
         case Link::direct: {
-            const auto* cells = convex_cells(start_join.area);
-            join_portals.clear();
-            cells->append_portals(start_join.cell, goal_join.cell, join_portals);
-            const auto pulled = geometry::pull_string(geometry::Site::point(start_join.point), join_portals,
-                                                      geometry::Site::point(goal_join.point), {});
-            if (!pulled) return;
-            std::vector<LocalPoint> points;
-            for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
-            const double c = segment_cost(start_join.area, length_2d(points), target_z - query_start_z);
+            auto points = convex_cells(start_join.area)
+                              ->shortest_path(geometry::Site::point(start_join.point), start_join.cell,
+                                              geometry::Site::point(goal_join.point), goal_join.cell);
+            if (!points) return;
+            const double c = segment_cost(start_join.area, length_2d(*points), target_z - query_start_z);
             direct_path = std::move(points);
             if (std::isfinite(c)) relax(goal_node, c, {none, Via::direct, 0, 0, 0});
             return;
@@ -1404,16 +1399,8 @@ std::vector<LocalPoint> Planner::Impl::area_path(AreaIndex area, const geometry:
         const std::int32_t known_to = j != npos ? crossing_cell[area][j] : -1;
         const auto a = known_from >= 0 ? std::optional<std::uint32_t>(known_from) : cells->locate(from);
         const auto b = known_to >= 0 ? std::optional<std::uint32_t>(known_to) : cells->locate(to);
-        if (a && b) {
-            join_portals.clear();
-            cells->append_portals(*a, *b, join_portals);
-            if (const auto pulled = geometry::pull_string(from, join_portals, to, {})) {
-                std::vector<LocalPoint> points;
-                points.reserve(pulled->corners.size());
-                for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
-                return points;
-            }
-        }
+        if (a && b)
+            if (auto points = cells->shortest_path(from, *a, to, *b)) return std::move(*points);
     }
     if (i != npos && j != npos) return costs.path(area, i, j);
     if (auto path = costs.shortest_path(area, from, to)) return std::move(path->points);
@@ -1449,16 +1436,9 @@ const std::optional<std::vector<LocalPoint>>& Planner::Impl::measure(Join& join,
     join.measured[i] = 1;
     const std::int32_t target = crossing_cell[join.area][i];
     if (target < 0) return path;
-    const auto* cells = convex_cells(join.area);
-    join_portals.clear();
-    cells->append_portals(join.cell, static_cast<std::uint32_t>(target), join_portals);
-    const auto pulled = geometry::pull_string(geometry::Site::point(join.point), join_portals,
-                                              table[join.area]->crossing_sites[i], {});
-    if (!pulled) return path;
-    std::vector<LocalPoint> points;
-    points.reserve(pulled->corners.size());
-    for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
-    path = std::move(points);
+    path = convex_cells(join.area)->shortest_path(geometry::Site::point(join.point), join.cell,
+                                                  table[join.area]->crossing_sites[i],
+                                                  static_cast<std::uint32_t>(target));
     return path;
 }
 

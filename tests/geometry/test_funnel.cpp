@@ -102,6 +102,10 @@ TEST_CASE("a string pulled through one polygon is its exact shortest path", "[ge
                     REQUIRE(shortest.visible(path->corners[k - 1].site, path->corners[k].site));
                 for (std::size_t k = 1; k < path->corners.size(); ++k)
                     REQUIRE(path->corners[k - 1].portal <= path->corners[k].portal);
+                // ConvexCells::shortest_path is the same string, as points.
+                const auto points = cells.shortest_path(sites[i], *from, sites[j], *to);
+                REQUIRE(points);
+                REQUIRE(points->size() == path->corners.size());
                 ++compared;
             }
     }

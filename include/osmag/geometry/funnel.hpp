@@ -73,6 +73,12 @@ public:
     /// the dual tree. O(depth in the tree).
     void append_portals(std::uint32_t from, std::uint32_t to, std::vector<Portal>& portals) const;
 
+    /// The shortest path from `from` (in cell `from_cell`) to `to` (in cell `to_cell`):
+    /// pull_string through the portals between the two cells, its corners rounded to
+    /// doubles (both ends included). O(cells between them).
+    std::optional<std::vector<LocalPoint>> shortest_path(const Site& from, std::uint32_t from_cell, const Site& to,
+                                                         std::uint32_t to_cell) const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
