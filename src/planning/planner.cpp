@@ -151,6 +151,7 @@ struct Planner::Impl {
     std::vector<LocalPoint> crossing;
     std::vector<bool> usable;
     std::vector<double> penalty;
+    std::vector<double> passage_seconds;  // CostModel::passage_time, asked once (routes cross hundreds)
     std::vector<int> passage_blocked;
 
     // Flat graph (CSR): edge e from passage u: target, cost, area, positions.
@@ -163,8 +164,9 @@ struct Planner::Impl {
     };
     std::vector<Edge> edges;
     double lower_bound = 0.0;
-    // ALT: costs from a few landmark passages to every passage (row per landmark; infinity
-    // where unreachable), and per query the cost from each landmark to the goal. By the
+    // ALT: costs from a few landmark passages to every passage (a row of `landmarks.size()`
+    // costs per passage, so one heuristic reads one cache line; infinity where unreachable),
+    // and per query the cost from each landmark to the goal. By the
     // triangle inequality d(L, goal) − d(L, v) is a lower bound of d(v, goal), and it is
     // consistent; blocking only raises costs, so it stays a lower bound.
     // Doors into a leaf with no other usable passage (most rooms): a route through one
@@ -183,10 +185,14 @@ struct Planner::Impl {
         bool valid = false;
         std::vector<PassageIndex> boundary;    // sorted
         std::vector<double> cost;              // |B|², infinity when unreachable
-        // The child-level route of each pair: hops [offset[k], offset[k+1]) of `hops`,
-        // each (passage reached, child area used).
+        // The child-level route of each pair: hops [offset[k], offset[k+1]) of `hops`.
+        struct Step {
+            PassageIndex to;  // passage reached
+            AreaIndex via;    // child area used
+            std::uint32_t i, j;  // the step's ends in via's cost table (leaf) or summary boundary
+        };
         std::vector<std::uint32_t> offset;
-        std::vector<std::pair<PassageIndex, AreaIndex>> hops;
+        std::vector<Step> hops;
         std::size_t position(PassageIndex p) const {
             const auto it = std::lower_bound(boundary.begin(), boundary.end(), p);
             return (it != boundary.end() && *it == p) ? static_cast<std::size_t>(it - boundary.begin())
@@ -280,7 +286,6 @@ struct Planner::Impl {
     Location locate(const PlacePoint& point) const;
     PlanResult plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const;
     void expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const;
-    Hop leaf_hop(AreaIndex area, PassageIndex from, PassageIndex to) const;
     bool area_usable(AreaIndex a) const { return table[a] && allowed[a] && !blocked[a]; }
     bool passage_open(PassageIndex p) const { return usable[p] && !passage_blocked[p]; }
     double segment_cost(AreaIndex area, double horizontal, double rise) const {
@@ -398,6 +403,7 @@ void Planner::Impl::evaluate_model() {
     for (AreaIndex a = 0; a < na; ++a) allowed[a] = table[a] && model->area_allowed(*graph, a);
     usable.assign(np, false);
     penalty.assign(np, 0.0);
+    passage_seconds.assign(np, 0.0);
     const double radius = model->radius_m();
     for (const auto& p : graph->passages()) {
         const auto cost = model->passage_cost(*graph, p.index);
@@ -408,6 +414,7 @@ void Planner::Impl::evaluate_model() {
             continue;
         usable[p.index] = true;
         penalty[p.index] = std::max(0.0, *cost);
+        passage_seconds[p.index] = model->passage_time(*graph, p.index);
     }
     lower_bound = std::max(0.0, model->lower_bound_per_metre());
 }
@@ -493,6 +500,7 @@ void Planner::Impl::build_landmarks() {
         if (distance(candidates[k], candidates[0]) > distance(candidates[pick], candidates[0])) pick = k;
     using Item = std::pair<double, PassageIndex>;
     std::vector<double> dist(np);
+    std::vector<std::vector<double>> rows;  // per landmark, transposed at the end
     while (landmarks.size() < count) {
         const PassageIndex landmark = candidates[pick];
         landmarks.push_back(landmark);
@@ -512,7 +520,7 @@ void Planner::Impl::build_landmarks() {
                 }
             }
         }
-        landmark_cost.insert(landmark_cost.end(), dist.begin(), dist.end());
+        rows.push_back(dist);
         pick = 0;
         for (std::size_t k = 0; k < candidates.size(); ++k) {
             nearest[k] = std::min(nearest[k], distance(candidates[k], landmark));
@@ -520,14 +528,18 @@ void Planner::Impl::build_landmarks() {
         }
         if (!(nearest[pick] > 0)) break;  // every candidate is a landmark's location
     }
-    landmark_goal.assign(landmarks.size(), infinity);
+    const std::size_t nl = landmarks.size();
+    landmark_cost.assign(np * nl, infinity);
+    for (std::size_t l = 0; l < nl; ++l)
+        for (std::size_t p = 0; p < np; ++p) landmark_cost[p * nl + l] = rows[l][p];
+    landmark_goal.assign(nl, infinity);
 }
 
 void Planner::Impl::set_landmark_goal(const std::vector<std::pair<PassageIndex, double>>& goals) const {
-    const std::size_t np = graph->passages().size();
-    for (std::size_t l = 0; l < landmarks.size(); ++l) {
+    const std::size_t nl = landmarks.size();
+    for (std::size_t l = 0; l < nl; ++l) {
         double best = infinity;
-        for (const auto& [p, cost] : goals) best = std::min(best, landmark_cost[l * np + p] + cost);
+        for (const auto& [p, cost] : goals) best = std::min(best, landmark_cost[p * nl + l] + cost);
         landmark_goal[l] = best;
     }
 }
@@ -652,12 +664,13 @@ void Planner::Impl::build_hierarchy() {
     struct LocalEdge {
         std::uint32_t to;
         AreaIndex via;
+        std::uint32_t i, j;
         double cost;
     };
     std::vector<std::vector<LocalEdge>> adjacency;
     std::vector<double> dist;
     std::vector<std::uint32_t> prev;
-    std::vector<AreaIndex> prev_via;
+    std::vector<const LocalEdge*> prev_edge;
     for (AreaIndex m : order) {
         const auto& area = graph->area(m);
         if (area.is_leaf()) continue;
@@ -693,7 +706,7 @@ void Planner::Impl::build_hierarchy() {
                     for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
                         if (edges[e].area != c) continue;
                         const auto lu = node_of(u), lv = node_of(edges[e].to);
-                        adjacency[lu].push_back({lv, c, edges[e].cost});
+                        adjacency[lu].push_back({lv, c, edges[e].i, edges[e].j, edges[e].cost});
                     }
                 }
             } else {
@@ -703,16 +716,17 @@ void Planner::Impl::build_hierarchy() {
                     for (std::size_t j = 0; j < nc; ++j) {
                         if (i == j || !std::isfinite(cs.cost[i * nc + j])) continue;
                         const auto lu = node_of(cs.boundary[i]), lv = node_of(cs.boundary[j]);
-                        adjacency[lu].push_back({lv, c, cs.cost[i * nc + j]});
+                        adjacency[lu].push_back({lv, c, static_cast<std::uint32_t>(i),
+                                                 static_cast<std::uint32_t>(j), cs.cost[i * nc + j]});
                     }
             }
         }
         const std::size_t nn = nodes.size();
-        std::vector<std::vector<std::pair<PassageIndex, AreaIndex>>> routes(nb * nb);
+        std::vector<std::vector<Summary::Step>> routes(nb * nb);
         for (std::size_t i = 0; i < nb; ++i) {
             dist.assign(nn, infinity);
             prev.assign(nn, none);
-            prev_via.assign(nn, none);
+            prev_edge.assign(nn, nullptr);
             using Item = std::pair<double, std::uint32_t>;
             std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
             dist[i] = 0.0;  // boundary passages were numbered first
@@ -726,7 +740,7 @@ void Planner::Impl::build_hierarchy() {
                     if (nd < dist[e.to]) {
                         dist[e.to] = nd;
                         prev[e.to] = u;
-                        prev_via[e.to] = e.via;
+                        prev_edge[e.to] = &e;
                         queue.push({nd, e.to});
                     }
                 }
@@ -736,7 +750,7 @@ void Planner::Impl::build_hierarchy() {
                 s.cost[i * nb + j] = dist[j];
                 auto& route = routes[i * nb + j];
                 for (std::uint32_t x = static_cast<std::uint32_t>(j); x != i; x = prev[x])
-                    route.push_back({nodes[x], prev_via[x]});
+                    route.push_back({nodes[x], prev_edge[x]->via, prev_edge[x]->i, prev_edge[x]->j});
                 std::reverse(route.begin(), route.end());
             }
             if (std::isfinite(dist[i])) s.cost[i * nb + i] = 0.0;
@@ -840,25 +854,14 @@ Location Planner::Impl::locate(const PlacePoint& point) const {
 
 // --- Search ------------------------------------------------------------------------------
 
-Hop Planner::Impl::leaf_hop(AreaIndex area, PassageIndex from, PassageIndex to) const {
-    const auto* t = table[area];
-    return {area, *t->position(from), *t->position(to)};
-}
-
 void Planner::Impl::expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const {
     const auto& s = summaries[area];
     const std::size_t nb = s.boundary.size();
     const std::size_t k = i * nb + j;
-    PassageIndex from = s.boundary[i];
     for (std::uint32_t h = s.offset[k]; h < s.offset[k + 1]; ++h) {
-        const auto [to, via] = s.hops[h];
-        if (graph->area(via).is_leaf()) {
-            hops.push_back(leaf_hop(via, from, to));
-        } else {
-            const auto& cs = summaries[via];
-            expand_summary(via, cs.position(from), cs.position(to), hops);
-        }
-        from = to;
+        const auto& step = s.hops[h];
+        if (table[step.via]) hops.push_back({step.via, step.i, step.j});
+        else expand_summary(step.via, step.i, step.j, hops);
     }
 }
 
@@ -945,8 +948,10 @@ double Planner::Impl::heuristic(std::uint32_t node) const {
         const double dx = crossing[node].x - target.x, dy = crossing[node].y - target.y, dz = z[node] - target_z;
         h = lower_bound * std::sqrt(dx * dx + dy * dy + dz * dz);
     }
-    for (std::size_t l = 0; l < landmarks.size(); ++l) {
-        const double to_goal = landmark_goal[l], to_node = landmark_cost[l * np + node];
+    const std::size_t nl = landmarks.size();
+    const double* row = landmark_cost.data() + node * nl;
+    for (std::size_t l = 0; l < nl; ++l) {
+        const double to_goal = landmark_goal[l], to_node = row[l];
         // Both finite: a bound. Scaled down by 1e-12 so that rounding never overestimates.
         if (to_goal < infinity && to_node < infinity) h = std::max(h, (to_goal - to_node) * (1 - 1e-12));
     }
@@ -1256,6 +1261,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
                 expand_summary(s.a, s.b, s.c, hops);
             }
         }
+        legs.reserve(hops.size() + 2);
         const std::size_t first = steps.front().a;
         Leg start_leg;
         start_leg.area = sa;
@@ -1297,6 +1303,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     // tie with the direct one): merge those legs, the passage is not crossed.
     // The merged leg is the shortest path between its ends (not through the crossing point).
     std::vector<Leg> merged;
+    merged.reserve(legs.size());
     std::vector<bool> joined;
     for (auto& leg : legs) {
         if (!merged.empty() && merged.back().area == leg.area) {
@@ -1337,7 +1344,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     double time = 0.0;
     for (const auto& leg : legs) {
         time += model->segment_time(*graph, leg.area, {length_2d(leg.points), leg.z_exit - leg.z_enter});
-        if (leg.exit != none) time += model->passage_time(*graph, leg.exit);
+        if (leg.exit != none) time += passage_seconds[leg.exit];
     }
     result.time_s = time;
     for (const auto& leg : legs) {

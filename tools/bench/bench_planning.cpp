@@ -175,9 +175,11 @@ std::size_t peak_rss_kib() {
     return 0;
 }
 
-/// Load + precompute on the generated map of $OSMAG_BENCH_GRID, then hierarchical and flat
-/// queries between random points (mode: 0 hierarchical, 1 flat, 2 flat without landmarks
-/// and without skipping dead-end doors).
+/// Load + precompute on the generated map of $OSMAG_BENCH_GRID, then 200 queries between
+/// random points and 200 passage-to-passage searches. flat: 0 hierarchical, 1 flat search.
+/// plain: 0 the default options (ALT landmarks, dead-end doors skipped), 1 without them
+/// (A* with the Euclidean 3D bound alone, as the issue specifies the search). Compare
+/// hierarchical and flat at the same `plain`: the hierarchy is then the only difference.
 void BM_PlanGeneratedGrid(benchmark::State& state) {
     const char* path = std::getenv("OSMAG_BENCH_GRID");
     if (!path || !std::filesystem::exists(path))
@@ -186,24 +188,23 @@ void BM_PlanGeneratedGrid(benchmark::State& state) {
     const auto map = load(path);
     osmag::planning::PlannerOptions options;
     options.refine = false;
-    if (state.range(0) == 2) {  // the plain flat search: no landmarks, every door searched
+    const auto mode =
+        state.range(0) == 0 ? osmag::planning::SearchMode::hierarchical : osmag::planning::SearchMode::flat;
+    if (state.range(1) == 1) {  // no landmarks, every door searched
         options.landmarks = 0;
         options.skip_dead_ends = false;
     }
     osmag::planning::Planner planner(map->graph, pedestrian(), options);
     const double precompute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const auto points = random_points(planner, 200, 5);
+    const auto points = random_points(planner, 400, 5);
     std::vector<std::pair<PlacePoint, PlacePoint>> queries;
     for (std::size_t k = 0; k + 1 < points.size(); k += 2) queries.push_back({points[k], points[k + 1]});
-    time_queries(state, planner, queries,
-                 state.range(0) == 0 ? osmag::planning::SearchMode::hierarchical : osmag::planning::SearchMode::flat);
+    time_queries(state, planner, queries, mode);
     // The search alone (no joins, no path): passage to passage between random passages.
     {
         const auto n = static_cast<osmag::model::PassageIndex>(map->graph.passages().size());
         std::mt19937 random(9);
         std::vector<double> micros;
-        const auto mode =
-            state.range(0) == 0 ? osmag::planning::SearchMode::hierarchical : osmag::planning::SearchMode::flat;
         for (int k = 0; k < 200; ++k) {
             const auto a = static_cast<osmag::model::PassageIndex>(random() % n);
             const auto b = static_cast<osmag::model::PassageIndex>(random() % n);
@@ -218,6 +219,10 @@ void BM_PlanGeneratedGrid(benchmark::State& state) {
     state.counters["load_precompute_s"] = precompute_s;
     state.counters["peak_rss_mib"] = static_cast<double>(peak_rss_kib()) / 1024.0;
 }
-BENCHMARK(BM_PlanGeneratedGrid)->Arg(0)->Arg(1)->Arg(2)->ArgName("flat")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_PlanGeneratedGrid)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"flat", "plain"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace

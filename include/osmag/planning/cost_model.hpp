@@ -47,7 +47,8 @@ public:
                                 const Segment& segment) const {
         return segment_cost(graph, area, segment).value_or(0.0);
     }
-    /// Time in seconds of crossing `passage`. Default: its cost.
+    /// Time in seconds of crossing `passage`. Default: its cost. Asked once per usable
+    /// passage when the planner is built (and again on Planner::refresh_costs()).
     virtual double passage_time(const model::AreaGraph& graph, PassageIndex passage) const {
         return passage_cost(graph, passage).value_or(0.0);
     }
