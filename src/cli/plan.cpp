@@ -28,6 +28,15 @@ struct PlanOptions {
     bool no_refine = false;
 };
 
+const char* refinement_name(planning::Refinement refinement) {
+    switch (refinement) {
+    case planning::Refinement::funnel: return "funnel";
+    case planning::Refinement::descent: return "descent";
+    case planning::Refinement::none: break;
+    }
+    return "none";
+}
+
 nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& graph) {
     nlohmann::json j;
     j["found"] = r.found;
@@ -66,6 +75,8 @@ nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& gr
     j["start"] = end(r.start);
     j["goal"] = end(r.goal);
     j["hierarchical"] = r.hierarchical;
+    j["unrefined_length_m"] = r.found ? nlohmann::json(r.unrefined_length_m) : nlohmann::json(nullptr);
+    j["refinement"] = refinement_name(r.refinement);
     return j;
 }
 
@@ -104,7 +115,8 @@ std::string to_text(const planning::PlanResult& r, const model::AreaGraph& graph
     }
     o << std::fixed << std::setprecision(2);
     o << "route: " << r.length_m << " m, cost " << r.cost << ", " << r.time_s << " s, climbs "
-      << r.climbed_m << " m\n";
+      << r.climbed_m << " m (" << r.unrefined_length_m << " m through the crossing points, refinement "
+      << refinement_name(r.refinement) << ")\n";
     o << "areas (" << r.areas.size() << "):";
     for (auto a : r.areas) {
         o << ' ' << planning::area_ref(graph, a);

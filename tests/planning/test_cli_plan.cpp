@@ -43,6 +43,17 @@ TEST_CASE("osmag plan --json: a route across floors", "[planning][cli]") {
     CHECK(j["path"].front()["level"] == 1.0);
     CHECK(j["path"].back()["level"] == 2.0);
     CHECK(j["path"].back()["z"].get<double>() - j["path"].front()["z"].get<double>() == Approx(3.0));
+    CHECK(j["refinement"] == "none");
+    CHECK(j["unrefined_length_m"].get<double>() == j["length_m"].get<double>());
+
+    // Refined (the default): through the same corridor, never longer; no fallback to the descent.
+    const auto refined = test::run_cli({"plan", map, "--from", "4,7,1", "--to", "4,7,2", "--json"});
+    REQUIRE(refined.exit_code == 0);
+    const auto k = nlohmann::json::parse(refined.out);
+    CHECK(k["refinement"] == "funnel");
+    CHECK(k["areas"] == j["areas"]);
+    CHECK(k["unrefined_length_m"].get<double>() == Approx(j["length_m"].get<double>()).epsilon(1e-12));
+    CHECK(k["length_m"].get<double>() <= k["unrefined_length_m"].get<double>());
 
     // --avoid the flight: the elevator instead (its ref is way/<id>).
     const auto ids = test::building_map().ids;
