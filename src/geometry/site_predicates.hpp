@@ -202,8 +202,12 @@ inline Number determinant(const Point& p, const Point& q, const Point& r) {
 }  // namespace expansion
 
 /// orient(s, u, w) for s = a + t·(b − a) and plain u, w, exactly: the determinant is
-/// affine in s, A + t·(B − A) with A, B the determinants at a and b.
+/// affine in s, (1 − t)·A + t·B with A, B the determinants at a and b, so the signs of A
+/// and B (exact, plain points) settle it unless they are opposite: then on expansions.
 inline Orientation orient_site_exactly(const XP& s, const XP& u, const XP& w) {
+    const Orientation sign_a = orient_plain(s.a, u.a, w.a), sign_b = orient_plain(s.b, u.a, w.a);
+    if (sign_a == sign_b || sign_b == CGAL::COLLINEAR) return sign_a;
+    if (sign_a == CGAL::COLLINEAR) return sign_b;
     using namespace expansion;
     const Number at_a = determinant(s.a, u.a, w.a), at_b = determinant(s.b, u.a, w.a);
     Number slope = at_b;

@@ -124,6 +124,7 @@ struct Parent {
 struct Hop {
     AreaIndex area;
     std::size_t i, j;
+    PassageIndex enter, exit;  // the passages at positions i and j
 };
 
 }  // namespace
@@ -286,6 +287,7 @@ struct Planner::Impl {
     Location locate(const PlacePoint& point) const;
     PlanResult plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const;
     void expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const;
+    std::vector<char> stairs;  // per area: the type is stairs (the route's 3D length is its slope)
     bool area_usable(AreaIndex a) const { return table[a] && allowed[a] && !blocked[a]; }
     bool passage_open(PassageIndex p) const { return usable[p] && !passage_blocked[p]; }
     double segment_cost(AreaIndex area, double horizontal, double rise) const {
@@ -310,7 +312,9 @@ void Planner::Impl::build(bool compute_costs) {
     dirty.assign(na, 0);
     size_m2.assign(na, 0.0);
     area_box.assign(na, geometry::Box{});
+    stairs.assign(na, 0);
     for (const auto& area : graph->areas()) {
+        stairs[area.index] = area.type == model::AreaType::stairs;
         if (area.is_leaf() && model::is_free_space(area.type)) table[area.index] = costs.find(area.index);
         if (area.polygon.size() >= 3) size_m2[area.index] = std::abs(geometry::signed_area(area.polygon));
         area_box[area.index] = geometry::bounding_box(area.polygon);
@@ -858,10 +862,12 @@ void Planner::Impl::expand_summary(AreaIndex area, std::size_t i, std::size_t j,
     const auto& s = summaries[area];
     const std::size_t nb = s.boundary.size();
     const std::size_t k = i * nb + j;
+    PassageIndex from = s.boundary[i];
     for (std::uint32_t h = s.offset[k]; h < s.offset[k + 1]; ++h) {
         const auto& step = s.hops[h];
-        if (table[step.via]) hops.push_back({step.via, step.i, step.j});
+        if (table[step.via]) hops.push_back({step.via, step.i, step.j, from, step.to});
         else expand_summary(step.via, step.i, step.j, hops);
+        from = step.to;
     }
 }
 
@@ -1256,7 +1262,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
             const auto& s = steps[k];
             if (s.via == Via::edge) {
                 const auto& e = edges[s.a];
-                hops.push_back({e.area, e.i, e.j});
+                hops.push_back({e.area, e.i, e.j, s.node, e.to});
             } else if (s.via == Via::summary) {
                 expand_summary(s.a, s.b, s.c, hops);
             }
@@ -1274,17 +1280,16 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         legs.push_back(std::move(start_leg));
         for (const auto& hop : hops) {
             const auto* t = table[hop.area];
-            Leg leg;
+            Leg& leg = legs.emplace_back();
             leg.area = hop.area;
-            leg.enter = t->passages[hop.i];
-            leg.exit = t->passages[hop.j];
-            leg.points = t->has_paths() ? t->path(hop.i, hop.j) : area_path(hop.area, t->crossing_sites[hop.i],
-                                                                             t->crossing_sites[hop.j], hop.i, hop.j);
+            leg.enter = hop.enter;
+            leg.exit = hop.exit;
             leg.enter_site = t->crossing_sites[hop.i];
             leg.exit_site = t->crossing_sites[hop.j];
+            if (t->has_paths()) leg.points = t->path(hop.i, hop.j);
+            else leg.points = area_path(hop.area, leg.enter_site, leg.exit_site, hop.i, hop.j);
             leg.z_enter = z[leg.enter];
             leg.z_exit = z[leg.exit];
-            legs.push_back(std::move(leg));
         }
         const std::size_t last = steps.back().a;
         Leg goal_leg;
@@ -1327,7 +1332,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
     // Unrefined length from the legs, then refinement, then time from the final legs.
     const auto leg_length = [&](const Leg& leg) {
         const double h = length_2d(leg.points), rise = leg.z_exit - leg.z_enter;
-        return graph->area(leg.area).type == model::AreaType::stairs ? std::hypot(h, rise) : h + std::abs(rise);
+        return stairs[leg.area] ? std::hypot(h, rise) : h + std::abs(rise);
     };
     double climbed = 0.0, length = 0.0;
     for (const auto& leg : legs) {
@@ -1352,7 +1357,7 @@ PlanResult Planner::Impl::plan(const PlacePoint& start, const PlacePoint& goal, 
         if (leg.exit != none) result.passages.push_back(leg.exit);
         const double level_enter = leg.enter != none ? level[leg.enter] : start.level;
         const double level_exit = leg.exit != none ? level[leg.exit] : goal.level;
-        append_leg_points(leg, level_enter, level_exit, graph->area(leg.area).type == model::AreaType::stairs,
+        append_leg_points(leg, level_enter, level_exit, stairs[leg.area] != 0,
                           result.path);
     }
     double path_length = 0.0;

@@ -14,6 +14,7 @@ TEST_CASE("orientation of a site on a segment is exact on near-collinear input",
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> coordinate(-300.0, 300.0), parameter(0.0, 1.0);
     std::size_t counts[3] = {0, 0, 0};
+    std::size_t opposite = 0, agreeing = 0;  // the signs at a and b: expansions needed, or not
     for (int k = 0; k < 20000; ++k) {
         // Four points on (nearly) one line through a random direction: rounded to doubles,
         // they are collinear only up to the last bit.
@@ -34,8 +35,32 @@ TEST_CASE("orientation of a site on a segment is exact on near-collinear input",
         REQUIRE(orient(pw, site, pu) == expected);
         REQUIRE(orient(pu, pw, site) == expected);
         ++counts[expected + 1];
+        const int at_a = orient_plain(a, u, w), at_b = orient_plain(b, u, w);
+        opposite += at_a * at_b < 0;
+        agreeing += at_a * at_b > 0;
     }
     // Both signs occur, and the input is degenerate enough to need the exact stage.
     CHECK(counts[0] > 1000);
     CHECK(counts[2] > 1000);
+    CHECK(opposite > 1000);
+    CHECK(agreeing > 1000);
+}
+
+TEST_CASE("orientation of a site on a segment: exactly collinear and one end on the line", "[geometry][predicates]") {
+    // Points of one line x = 3y + 1 with small integer y: exact in doubles, exactly collinear.
+    const auto on_line = [](double y) { return Point(3 * y + 1, y); };
+    const Point a = on_line(1), b = on_line(4), u = on_line(-2), w = on_line(7);
+    for (const double t : {0.5, 0.1, 1.0 / 3.0, 0.9999999999999999}) {
+        const XP site{a, b, t, {a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y())}};
+        const XP pu = make_point(LocalPoint{u.x(), u.y()}), pw = make_point(LocalPoint{w.x(), w.y()});
+        CHECK(orient_site_exactly(site, pu, pw) == CGAL::COLLINEAR);
+        CHECK(orient(site, pu, pw) == CGAL::COLLINEAR);
+        // b moved off the line to the left of u → w: the site (t > 0) is to the left too,
+        // however small t, since a is on the line.
+        const Point off(b.x() - 1e-9, b.y());
+        const XP lifted{a, off, t, {a.x() + t * (off.x() - a.x()), a.y() + t * (off.y() - a.y())}};
+        CHECK(orient_site_exactly(lifted, pu, pw) == CGAL::LEFT_TURN);
+        CHECK(orient(lifted, pu, pw) == CGAL::LEFT_TURN);
+        CHECK(orient(pw, pu, lifted) == CGAL::RIGHT_TURN);
+    }
 }
