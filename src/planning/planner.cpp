@@ -144,6 +144,7 @@ struct Planner::Impl {
     std::vector<int> dirty;                      // blocked elements inside (hierarchy bypass)
     std::vector<double> size_m2;
     std::vector<geometry::Box> area_box;  // per area, for point location
+    std::vector<char> stairs;             // the area is stairs (a leg's 3D length is its slope)
     std::vector<std::uint32_t> component;        // of the usable passage graph, per leaf
     std::vector<std::size_t> component_size_of;  // leaves per component (indexed by component)
 
@@ -287,7 +288,6 @@ struct Planner::Impl {
     Location locate(const PlacePoint& point) const;
     PlanResult plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const;
     void expand_summary(AreaIndex area, std::size_t i, std::size_t j, std::vector<Hop>& hops) const;
-    std::vector<char> stairs;  // per area: the type is stairs (the route's 3D length is its slope)
     bool area_usable(AreaIndex a) const { return table[a] && allowed[a] && !blocked[a]; }
     bool passage_open(PassageIndex p) const { return usable[p] && !passage_blocked[p]; }
     double segment_cost(AreaIndex area, double horizontal, double rise) const {
