@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-#include "corner_geometry.hpp"
+#include "region_boundary.hpp"
 
 namespace osmag::generation {
 namespace {
@@ -16,88 +16,14 @@ namespace {
 using detail::Int;
 using detail::orient;
 using detail::segments_meet;
-using detail::within;
+using detail::distance2;
+using detail::RegionBoundary;
 
 struct Corner {
     std::size_t ring;   // in the region's ring list (0: outer)
     std::size_t index;  // in that ring
     GridCorner at;
 };
-
-// The rings of one region, with the boundary segments in buckets of a uniform grid so
-// that a cut is tested only against the segments near it.
-class RegionBoundary {
-public:
-    RegionBoundary(const SimplifiedRegion& region, int bucket) : bucket_(std::max(bucket, 1)) {
-        rings_.push_back(&region.outer);
-        for (const auto& hole : region.holes) rings_.push_back(&hole);
-        for (std::size_t r = 0; r < rings_.size(); ++r)
-            for (std::size_t k = 0; k < rings_[r]->size(); ++k) add_segment(r, k);
-    }
-
-    const std::vector<const CornerRing*>& rings() const { return rings_; }
-    GridCorner at(std::size_t ring, std::size_t k) const { return (*rings_[ring])[k % rings_[ring]->size()]; }
-
-    /// Free space turns around an obstacle at this corner (free space is on each ring's left).
-    bool reflex(std::size_t ring, std::size_t k) const {
-        const std::size_t n = rings_[ring]->size();
-        return orient(at(ring, k + n - 1), at(ring, k), at(ring, k + 1)) < 0;
-    }
-
-    /// The open segment pq lies in the free space and meets the boundary only at p and q.
-    bool free_segment(GridCorner p, GridCorner q) const {
-        const int i0 = floor_div(std::min(p.i, q.i)), i1 = floor_div(std::max(p.i, q.i));
-        const int j0 = floor_div(std::min(p.j, q.j)), j1 = floor_div(std::max(p.j, q.j));
-        for (int bi = i0; bi <= i1; ++bi)
-            for (int bj = j0; bj <= j1; ++bj) {
-                const auto found = buckets_.find({bi, bj});
-                if (found == buckets_.end()) continue;
-                for (const auto& [ring, k] : found->second)
-                    if (blocks(p, q, at(ring, k), at(ring, k + 1))) return false;
-            }
-        return inside_doubled({p.i + q.i, p.j + q.j});
-    }
-
-private:
-    int floor_div(int v) const { return v >= 0 ? v / bucket_ : -((-v + bucket_ - 1) / bucket_); }
-
-    void add_segment(std::size_t ring, std::size_t k) {
-        const GridCorner a = at(ring, k), b = at(ring, k + 1);
-        for (int bi = floor_div(std::min(a.i, b.i)); bi <= floor_div(std::max(a.i, b.i)); ++bi)
-            for (int bj = floor_div(std::min(a.j, b.j)); bj <= floor_div(std::max(a.j, b.j)); ++bj)
-                buckets_[{bi, bj}].emplace_back(ring, k);
-    }
-
-    // Boundary segment ab stops the cut pq: they meet other than at a shared end, or run
-    // along each other from one.
-    static bool blocks(GridCorner p, GridCorner q, GridCorner a, GridCorner b) {
-        if (!segments_meet(p, q, a, b)) return false;
-        const bool at_p = a == p || b == p, at_q = a == q || b == q;
-        if (at_p && at_q) return true;  // pq is a boundary segment
-        if (!at_p && !at_q) return true;
-        const GridCorner other = (a == p || a == q) ? b : a, end = at_p ? p : q, far = at_p ? q : p;
-        return orient(p, q, other) == 0 && (within(p, q, other) || within(end, other, far));
-    }
-
-    // The point (x/2, y/2) lies inside the region (crossing number over all its rings).
-    bool inside_doubled(GridCorner doubled) const {
-        bool inside = false;
-        for (const auto* ring : rings_)
-            for (std::size_t k = 0; k < ring->size(); ++k) {
-                const GridCorner a = (*ring)[k], b = (*ring)[(k + 1) % ring->size()];
-                if (detail::crosses_ray({2 * a.i, 2 * a.j}, {2 * b.i, 2 * b.j}, doubled)) inside = !inside;
-            }
-        return inside;
-    }
-
-    int bucket_;
-    std::vector<const CornerRing*> rings_;
-    std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, std::size_t>>> buckets_;
-};
-
-Int distance2(GridCorner a, GridCorner b) {
-    return (Int{a.i} - b.i) * (Int{a.i} - b.i) + (Int{a.j} - b.j) * (Int{a.j} - b.j);
-}
 
 // Corner p (ring, index) ends a straight wall run that points away from q: one of its two
 // boundary segments is at least `min_run` long, leads away from q, and ends within one
@@ -211,7 +137,9 @@ std::vector<DoorwayCut> doorway_cuts(const SimplifiedFreeSpace& space, const Doo
     std::vector<DoorwayCut> out;
     const double reach = std::max({0.0, options.max_width_cells, options.max_wall_gap_cells});
     for (std::size_t r = 0; r < space.regions.size(); ++r) {
-        const RegionBoundary boundary(space.regions[r], static_cast<int>(std::ceil(reach)));
+        std::vector<const CornerRing*> rings{&space.regions[r].outer};
+        for (const auto& hole : space.regions[r].holes) rings.push_back(&hole);
+        const RegionBoundary boundary(std::move(rings), static_cast<int>(std::ceil(reach)));
         std::vector<Corner> corners;
         for (std::size_t ring = 0; ring < boundary.rings().size(); ++ring)
             for (std::size_t k = 0; k < boundary.rings()[ring]->size(); ++k)

@@ -1,0 +1,46 @@
+// The cuts of one region while it is being split (segment.cpp): doorway cuts and the
+// openings added around holes, with the rings they join, and the graph on the rings
+// whose edges are the cuts between two different rings. Every face of the rings and cuts
+// is a simple polygon exactly when that graph is connected and has no bridge, and no
+// corner ends two cuts (each vertex then has at most three edges, and a face that visited
+// a vertex twice would lie on both sides of one of them: a bridge).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "osmag/generation/segment.hpp"
+#include "region_boundary.hpp"
+
+namespace osmag::generation::detail {
+
+struct RegionCut {
+    GridCorner a;  ///< a corner of ring_a
+    GridCorner b;  ///< a corner of ring_b, or a lattice point inside the ring edge b_on
+    std::size_t ring_a = 0;
+    std::size_t ring_b = 0;
+    std::optional<EdgeRef> b_on;
+    CutKind kind = CutKind::doorway;
+};
+
+struct RingGraphState {
+    bool connected = false;
+    std::vector<std::size_t> bridges;    ///< indexes into the cuts
+    std::vector<std::size_t> component;  ///< per ring: its 2-edge-connected component
+};
+
+/// Bridges and 2-edge-connected components of the graph on `rings` rings whose edges are
+/// the cuts between two different rings (a cut within one ring is a loop: it neither
+/// connects nor is a bridge). O(rings + cuts).
+RingGraphState ring_graph_state(std::size_t rings, const std::vector<RegionCut>& cuts);
+
+/// Adds openings to `cuts` until the ring graph is connected and bridgeless: each from an
+/// unused corner of a leaf component to the nearest free point (a corner or an edge's
+/// lattice point) of another ring, preferring one that points away from the leaf's bridge.
+/// Each is added to `boundary` as a blocking segment. Returns how many were added.
+/// Throws std::logic_error when no free segment exists (the rings violate the
+/// preconditions of segment_free_space).
+std::size_t add_openings(RegionBoundary& boundary, std::vector<RegionCut>& cuts);
+
+}  // namespace osmag::generation::detail

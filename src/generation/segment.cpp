@@ -1,0 +1,145 @@
+// Splitting each region along its doorway cuts and around its obstacles, merging small
+// faces, and telling rooms from corridors.
+#include "osmag/generation/segment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+#include "faces.hpp"
+#include "region_cuts.hpp"
+
+namespace osmag::generation {
+namespace {
+
+using detail::RegionCut;
+using detail::TracedFaces;
+
+std::uint64_t key(GridCorner c) noexcept {
+    return (std::uint64_t(std::uint32_t(c.i)) << 32) | std::uint32_t(c.j);
+}
+
+// Length over width of the rectangle with the face's area and perimeter (1 when no
+// rectangle has them: a shape rounder than a square).
+double equivalent_aspect(double area, double perimeter) {
+    const double half = perimeter / 2, disc = half * half - 4 * area;
+    if (!(disc > 0) || area <= 0) return 1.0;
+    const double length = (half + std::sqrt(disc)) / 2, width = (half - std::sqrt(disc)) / 2;
+    return width > 0 ? length / width : 1.0;
+}
+
+class RegionSplitter {
+public:
+    RegionSplitter(const SimplifiedRegion& region, const SegmentOptions& options) : options_(options) {
+        rings_.push_back(&region.outer);
+        for (const auto& hole : region.holes) rings_.push_back(&hole);
+        for (std::size_t r = 0; r < rings_.size(); ++r)
+            for (const GridCorner c : *rings_[r]) ring_of_.emplace(key(c), r);
+    }
+
+    /// Adds a doorway cut; a cut at a corner that already ends one is left out.
+    void add_doorway(GridCorner a, GridCorner b) {
+        const auto ra = ring_of_.find(key(a)), rb = ring_of_.find(key(b));
+        if (ra == ring_of_.end() || rb == ring_of_.end())
+            throw std::logic_error("segment_free_space: a doorway cut does not end at corners of its region");
+        for (const RegionCut& cut : cuts_)
+            if (cut.a == a || cut.a == b || cut.b == a || cut.b == b) return;
+        cuts_.push_back({a, b, ra->second, rb->second, std::nullopt, CutKind::doorway});
+    }
+
+    TracedFaces split(SegmentReport& report) {
+        detail::RegionBoundary boundary(rings_, 32);
+        for (const RegionCut& cut : cuts_) boundary.add_blocking_segment(cut.a, cut.b);
+        report.openings_added += detail::add_openings(boundary, cuts_);
+        for (;;) {
+            TracedFaces traced = detail::trace_faces(rings_, cuts_);
+            if (!merge_smallest(traced)) {
+                for (const auto& face : traced.faces)
+                    if (double(face.twice_area) < 2 * options_.min_area_cells) ++report.small_faces_kept;
+                return traced;
+            }
+            ++report.faces_merged;
+        }
+    }
+
+    const std::vector<RegionCut>& cuts() const { return cuts_; }
+
+private:
+    // Removes the cut that merges the smallest face below the minimum into a neighbour:
+    // the longest of its cuts whose removal keeps every face simple. False when none does.
+    bool merge_smallest(const TracedFaces& traced) {
+        std::vector<std::size_t> small;
+        for (std::size_t f = 0; f < traced.faces.size(); ++f)
+            if (double(traced.faces[f].twice_area) < 2 * options_.min_area_cells) small.push_back(f);
+        std::stable_sort(small.begin(), small.end(), [&](std::size_t x, std::size_t y) {
+            return traced.faces[x].twice_area < traced.faces[y].twice_area;
+        });
+        for (const std::size_t f : small) {
+            std::vector<std::size_t> options = traced.faces[f].cuts;
+            std::stable_sort(options.begin(), options.end(), [&](std::size_t x, std::size_t y) {
+                return detail::distance2(cuts_[x].a, cuts_[x].b) > detail::distance2(cuts_[y].a, cuts_[y].b);
+            });
+            for (const std::size_t c : options)
+                if (removable(c)) {
+                    cuts_.erase(cuts_.begin() + std::ptrdiff_t(c));
+                    return true;
+                }
+        }
+        return false;
+    }
+
+    bool removable(std::size_t c) const {
+        if (cuts_[c].ring_a == cuts_[c].ring_b) return true;
+        std::vector<RegionCut> rest = cuts_;
+        rest.erase(rest.begin() + std::ptrdiff_t(c));
+        const auto state = detail::ring_graph_state(rings_.size(), rest);
+        return state.connected && state.bridges.empty();
+    }
+
+    const SegmentOptions& options_;
+    std::vector<const CornerRing*> rings_;
+    std::unordered_map<std::uint64_t, std::size_t> ring_of_;
+    std::vector<RegionCut> cuts_;
+};
+
+void append_region(std::size_t region, const RegionSplitter& splitter, const TracedFaces& traced,
+                   const SegmentOptions& options, Segmentation& out) {
+    const std::size_t base = out.faces.size();
+    for (const auto& face : traced.faces) {
+        SegmentFace f;
+        f.region = region;
+        f.ring = face.ring;
+        f.twice_area = face.twice_area;
+        f.aspect = equivalent_aspect(double(face.twice_area) / 2, face.perimeter);
+        f.kind = f.aspect >= options.corridor_min_aspect ? FaceKind::corridor : FaceKind::room;
+        out.faces.push_back(std::move(f));
+    }
+    const auto& cuts = splitter.cuts();
+    for (std::size_t c = 0; c < cuts.size(); ++c)
+        out.cuts.push_back({base + traced.cut_left[c], base + traced.cut_right[c], cuts[c].a, cuts[c].b, cuts[c].kind});
+}
+
+}  // namespace
+
+Segmentation segment_free_space(const SimplifiedFreeSpace& space, const std::vector<DoorwayCut>& cuts,
+                                const SegmentOptions& options) {
+    Segmentation out;
+    out.report.doorway_cuts = cuts.size();
+    for (std::size_t r = 0; r < space.regions.size(); ++r) {
+        RegionSplitter splitter(space.regions[r], options);
+        for (const DoorwayCut& cut : cuts)
+            if (cut.region == r) splitter.add_doorway(cut.a, cut.b);
+        const TracedFaces traced = splitter.split(out.report);
+        append_region(r, splitter, traced, options, out);
+    }
+    std::sort(out.cuts.begin(), out.cuts.end(), [](const SegmentCut& x, const SegmentCut& y) {
+        const auto lo = [](const SegmentCut& c) { return std::min(c.face_left, c.face_right); };
+        const auto hi = [](const SegmentCut& c) { return std::max(c.face_left, c.face_right); };
+        return std::make_tuple(lo(x), hi(x), x.a.j, x.a.i) < std::make_tuple(lo(y), hi(y), y.a.j, y.a.i);
+    });
+    return out;
+}
+
+}  // namespace osmag::generation

@@ -1,0 +1,141 @@
+// segment_free_space: the free space split into simple faces along doorway cuts and
+// openings around obstacles. Exact faces on drawn grids; on Nav2's maps the invariants
+// (every face simple and counter-clockwise for CGAL, the faces tile each region exactly,
+// both ends of every cut are vertices of both its faces).
+#include <catch2/catch.hpp>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drawn_grid.hpp"
+#include "grid_data.hpp"
+#include "osmag/generation/segment.hpp"
+
+using namespace osmag::generation;
+using osmag::test::grid_from;
+using osmag::test::text;
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Polygon = CGAL::Polygon_2<Kernel>;
+
+std::int64_t twice_area(const CornerRing& ring) {
+    std::int64_t twice = 0;
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+        const auto a = ring[k], b = ring[(k + 1) % ring.size()];
+        twice += std::int64_t{a.i} * b.j - std::int64_t{b.i} * a.j;
+    }
+    return twice;
+}
+
+Polygon polygon(const CornerRing& ring) {
+    Polygon p;
+    for (const auto c : ring) p.push_back({double(c.i), double(c.j)});
+    return p;
+}
+
+bool has_vertex(const SegmentFace& face, GridCorner c) {
+    return std::find(face.ring.begin(), face.ring.end(), c) != face.ring.end();
+}
+
+void check_segmentation(const SimplifiedFreeSpace& space, const Segmentation& seg) {
+    std::vector<std::int64_t> region_twice(space.regions.size(), 0);
+    for (const auto& face : seg.faces) {
+        INFO(text(face.ring));
+        const Polygon p = polygon(face.ring);
+        REQUIRE(p.is_simple());
+        CHECK(p.orientation() == CGAL::COUNTERCLOCKWISE);
+        CHECK(face.twice_area == twice_area(face.ring));
+        CHECK(face.aspect >= 1.0);
+        REQUIRE(face.region < space.regions.size());
+        region_twice[face.region] += face.twice_area;
+    }
+    for (std::size_t r = 0; r < space.regions.size(); ++r) {
+        std::int64_t expected = twice_area(space.regions[r].outer);
+        for (const auto& hole : space.regions[r].holes) expected += twice_area(hole);  // holes are clockwise
+        CHECK(region_twice[r] == expected);
+    }
+    for (const auto& cut : seg.cuts) {
+        REQUIRE(cut.face_left < seg.faces.size());
+        REQUIRE(cut.face_right < seg.faces.size());
+        CHECK(cut.face_left != cut.face_right);
+        for (const auto end : {cut.a, cut.b}) {
+            CHECK(has_vertex(seg.faces[cut.face_left], end));
+            CHECK(has_vertex(seg.faces[cut.face_right], end));
+        }
+    }
+}
+
+SimplifiedFreeSpace exact_rings(const OccupancyGrid& grid) {
+    SimplifyOptions keep_all;
+    keep_all.tolerance_cells = 0.0;
+    return simplify_free_space(trace_free_space(grid), keep_all);
+}
+
+Segmentation segment(const SimplifiedFreeSpace& space, double width, double min_area = 0.0) {
+    DoorwayOptions doors;
+    doors.max_width_cells = width;
+    SegmentOptions options;
+    options.min_area_cells = min_area;
+    return segment_free_space(space, doorway_cuts(space, doors), options);
+}
+
+}  // namespace
+
+TEST_CASE("two rooms joined by a door are two faces and one doorway", "[generation][segment]") {
+    const auto space = exact_rings(grid_from({"######################", "#.........#..........#", "#.........#..........#",
+                                              "#....................#", "#....................#", "#.........#..........#",
+                                              "######################"}));
+    const auto seg = segment(space, 3.0);
+    check_segmentation(space, seg);
+    REQUIRE(seg.faces.size() == 2);
+    CHECK(text(seg.faces[0].ring) == "(1,1)(10,1)(10,2)(10,4)(10,6)(1,6)");
+    CHECK(text(seg.faces[1].ring) == "(11,1)(21,1)(21,6)(11,6)(11,4)(10,4)(10,2)(11,2)");
+    REQUIRE(seg.cuts.size() == 1);
+    CHECK(seg.cuts[0].kind == CutKind::doorway);
+    CHECK(seg.report.openings_added == 0);
+    CHECK(seg.faces[0].kind == FaceKind::room);
+}
+
+TEST_CASE("a pillar inside a room splits it into two faces joined by two openings", "[generation][segment]") {
+    const auto space = exact_rings(grid_from({"############", "#..........#", "#..........#", "#....##....#",
+                                              "#....##....#", "#..........#", "#..........#", "############"}));
+    REQUIRE(space.regions.at(0).holes.size() == 1);
+    const auto seg = segment(space, 2.0);
+    check_segmentation(space, seg);
+    CHECK(seg.report.openings_added == 2);
+    REQUIRE(seg.faces.size() == 2);
+    REQUIRE(seg.cuts.size() == 2);
+    for (const auto& cut : seg.cuts) CHECK(cut.kind == CutKind::opening);
+    // Shortest first: from a pillar corner straight down to the wall (2 cells; ties go to
+    // the first corner); the second leaves the pillar's other west corner upwards, away
+    // from the first, and ends inside the north wall's edge (a new vertex of the ring).
+    CHECK(text(seg.faces[0].ring) == "(1,1)(5,1)(5,3)(5,5)(5,7)(1,7)");
+    CHECK(text(seg.faces[1].ring) == "(5,1)(11,1)(11,7)(5,7)(5,5)(7,5)(7,3)(5,3)");
+}
+
+TEST_CASE("Nav2's maps: simple faces that tile the free space", "[generation][segment][real]") {
+    for (const char* file : {"depot.yaml", "warehouse.yaml", "tb3_sandbox.yaml"}) {
+        GRID_OR_SKIP(yaml, file);
+        INFO(file);
+        const auto grid = read_grid_yaml(yaml);
+        const auto space = simplify_free_space(trace_free_space(grid, osmag::test::nav2_noise_removal(grid)));
+        const double cell_m2 = grid.resolution() * grid.resolution();
+        DoorwayOptions doors;
+        doors.max_width_cells = 1.2 / grid.resolution();
+        doors.min_side_cells = 1.0 / cell_m2;
+        SegmentOptions options;
+        options.min_area_cells = 2.0 / cell_m2;
+        const auto seg = segment_free_space(space, doorway_cuts(space, doors), options);
+        check_segmentation(space, seg);
+        WARN(file << ": faces " << seg.faces.size() << " cuts " << seg.cuts.size() << " openings "
+                  << seg.report.openings_added << " merged " << seg.report.faces_merged << " small kept "
+                  << seg.report.small_faces_kept);
+    }
+}
