@@ -25,17 +25,22 @@ struct Corner {
     GridCorner at;
 };
 
-// Corner p (ring, index) ends a straight wall run that points away from q: one of its two
-// boundary segments is at least `min_run` long, leads away from q, and ends within one
-// cell of the line pq.
-bool ends_wall_run(const RegionBoundary& boundary, const Corner& p, GridCorner q, double min_run) {
+// Corner p (ring, index) ends a straight wall run that points away from q: following the
+// ring from p one way or the other, the corners stay within `tolerance` of the line pq
+// and reach `min_run` beyond p, away from q. The tolerance lets the run start behind a
+// rounded or chamfered wall end.
+bool ends_wall_run(const RegionBoundary& boundary, const Corner& p, GridCorner q, double min_run, double tolerance) {
     const std::size_t n = boundary.rings()[p.ring]->size();
-    const Int gap2 = distance2(p.at, q);
-    for (const std::size_t k : {(p.index + 1) % n, (p.index + n - 1) % n}) {
-        const GridCorner o = boundary.at(p.ring, k);
-        const Int off = orient(p.at, q, o);
-        const Int away = (Int{o.i} - p.at.i) * (Int{q.i} - p.at.i) + (Int{o.j} - p.at.j) * (Int{q.j} - p.at.j);
-        if (away < 0 && off * off <= gap2 && double(distance2(p.at, o)) >= min_run * min_run) return true;
+    const double length = std::sqrt(double(distance2(p.at, q)));
+    for (const std::size_t step : {std::size_t{1}, n - 1}) {
+        for (std::size_t k = (p.index + step) % n, walked = 1; walked < n; k = (k + step) % n, ++walked) {
+            const GridCorner o = boundary.at(p.ring, k);
+            const double off = std::abs(double(orient(p.at, q, o))) / length;
+            const double away =
+                -double((Int{o.i} - p.at.i) * (Int{q.i} - p.at.i) + (Int{o.j} - p.at.j) * (Int{q.j} - p.at.j)) / length;
+            if (off > tolerance || away < -tolerance) break;
+            if (away >= min_run) return true;
+        }
     }
     return false;
 }
@@ -64,8 +69,9 @@ std::vector<long> nearest_partners(const RegionBoundary& boundary, const std::ve
             const Corner& q = corners[by_i[t]];
             const Int d2 = distance2(p.at, q.at);
             if (d2 > reach2 || d2 == 0) continue;
-            if (d2 > narrow2 && !(ends_wall_run(boundary, p, q.at, options.min_wall_run_cells) &&
-                                  ends_wall_run(boundary, q, p.at, options.min_wall_run_cells)))
+            if (d2 > narrow2 &&
+                !(ends_wall_run(boundary, p, q.at, options.min_wall_run_cells, options.wall_line_tolerance_cells) &&
+                  ends_wall_run(boundary, q, p.at, options.min_wall_run_cells, options.wall_line_tolerance_cells)))
                 continue;
             if (!boundary.free_segment(p.at, q.at)) continue;
             offer(by_i[s], by_i[t], d2);

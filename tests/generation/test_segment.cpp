@@ -121,7 +121,13 @@ TEST_CASE("a pillar inside a room splits it into two faces joined by two opening
 }
 
 TEST_CASE("Nav2's maps: simple faces that tile the free space", "[generation][segment][real]") {
-    for (const char* file : {"depot.yaml", "warehouse.yaml", "tb3_sandbox.yaml"}) {
+    struct Expected {
+        const char* file;
+        std::size_t faces, cuts, openings, merged, small_kept;
+    };
+    for (const Expected e : {Expected{"depot.yaml", 17, 31, 19, 6, 8}, Expected{"warehouse.yaml", 14, 37, 26, 5, 8},
+                             Expected{"tb3_sandbox.yaml", 4, 12, 0, 2, 0}}) {
+        const char* file = e.file;
         GRID_OR_SKIP(yaml, file);
         INFO(file);
         const auto grid = read_grid_yaml(yaml);
@@ -134,8 +140,10 @@ TEST_CASE("Nav2's maps: simple faces that tile the free space", "[generation][se
         options.min_area_cells = 2.0 / cell_m2;
         const auto seg = segment_free_space(space, doorway_cuts(space, doors), options);
         check_segmentation(space, seg);
-        WARN(file << ": faces " << seg.faces.size() << " cuts " << seg.cuts.size() << " openings "
-                  << seg.report.openings_added << " merged " << seg.report.faces_merged << " small kept "
-                  << seg.report.small_faces_kept);
+        CHECK(seg.faces.size() == e.faces);
+        CHECK(seg.cuts.size() == e.cuts);
+        CHECK(seg.report.openings_added == e.openings);
+        CHECK(seg.report.faces_merged == e.merged);
+        CHECK(seg.report.small_faces_kept == e.small_kept);
     }
 }

@@ -33,6 +33,9 @@ struct DoorwayOptions {
     double max_wall_gap_cells = 0.0;
     /// How long the wall runs on both sides of such a gap must be, in cells.
     double min_wall_run_cells = 10.0;
+    /// How far (in cells) the corners of such a run may lie from the gap's line (a
+    /// rounded wall end, a wall a pixel off).
+    double wall_line_tolerance_cells = 2.0;
 };
 
 struct DoorwayCut {
