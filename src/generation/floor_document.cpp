@@ -41,7 +41,8 @@ public:
     io::Document write(const Segmentation& seg) {
         std::vector<std::string> ids = area_ids(seg);
         const int w = grid_.width(), h = grid_.height();
-        area({{-1, -1}, {w + 1, -1}, {w + 1, h + 1}, {-1, h + 1}},
+        const int s = subpixel;
+        area({{-s, -s}, {(w + 1) * s, -s}, {(w + 1) * s, (h + 1) * s}, {-s, (h + 1) * s}},
              {{"osmAG:type", "area"}, {"osmAG:areaType", "structure"}, {"osmAG:id", prefix_}, {"name", prefix_},
               {"level", options_.level}, {"height", height_text()}});
         for (std::size_t f = 0; f < seg.faces.size(); ++f) {
@@ -109,7 +110,7 @@ private:
 
     io::ElementId node(GridCorner c) {
         if (const auto found = nodes_.find(key(c)); found != nodes_.end()) return found->second;
-        const model::GeoPoint geo = frame_.to_geo(local_corner(grid_, c, options_.yaw_deg));
+        const model::GeoPoint geo = frame_.to_geo(local_subpixel_corner(grid_, c, options_.yaw_deg));
         io::Node n;
         n.id = next_node_--;
         n.lat = geo.lat;

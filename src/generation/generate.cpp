@@ -55,6 +55,8 @@ GeneratedMap generate_osmag(const OccupancyGrid& grid, const GenerateOptions& op
     SegmentOptions segment;
     segment.min_area_cells = options.min_area / (res * res);
     segment.corridor_min_aspect = options.corridor_aspect;
+    segment.drop_area_cells = double(noise.min_region_cells);
+    segment.min_pair_side_cells = 0.5 / res;  // half a metre: a table's side, not a pixel step
 
     GeneratedMap out;
     out.segmentation = segment_free_space(space, doorway_cuts(space, doors), segment);
@@ -72,8 +74,10 @@ GeneratedMap generate_osmag(const OccupancyGrid& grid, const GenerateOptions& op
     return out;
 }
 
-model::LocalPoint local_corner(const OccupancyGrid& grid, GridCorner c, double yaw_deg) noexcept {
-    const model::LocalPoint m = corner_point(grid, c);
+model::LocalPoint local_subpixel_corner(const OccupancyGrid& grid, GridCorner c, double yaw_deg) noexcept {
+    // Dividing by a power of two is exact: whole pixel corners land where corner_point puts them.
+    const double res = grid.resolution() / subpixel;
+    const model::LocalPoint m = grid.map_point(c.i * res, c.j * res);
     if (yaw_deg == 0) return m;
     constexpr double pi = 3.14159265358979323846;
     const double yaw = yaw_deg * pi / 180, cs = std::cos(yaw), sn = std::sin(yaw);

@@ -32,8 +32,16 @@ bool RegionBoundary::reflex(std::size_t ring, std::size_t k) const {
 }
 
 void RegionBoundary::add_blocking_segment(GridCorner a, GridCorner b) {
-    added_.emplace_back(a, b);
+    added_.push_back({a, b, true});
     add_to_buckets(a, b, added, added_.size() - 1);
+}
+
+void RegionBoundary::remove_blocking_segment(GridCorner a, GridCorner b) {
+    for (auto& segment : added_)
+        if (segment.active && segment.a == a && segment.b == b) {
+            segment.active = false;
+            return;
+        }
 }
 
 void RegionBoundary::add_to_buckets(GridCorner a, GridCorner b, std::size_t ring, std::size_t k) {
@@ -76,7 +84,7 @@ bool RegionBoundary::free_segment(GridCorner p, GridCorner q, std::optional<Edge
             if (found == buckets_.end()) continue;
             for (const auto& [ring, k] : found->second) {
                 if (ring == added) {
-                    if (blocks(p, q, added_[k].first, added_[k].second)) return false;
+                    if (added_[k].active && blocks(p, q, added_[k].a, added_[k].b)) return false;
                     continue;
                 }
                 if (q_on && q_on->ring == ring && q_on->k == k) continue;

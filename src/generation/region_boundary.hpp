@@ -43,6 +43,8 @@ public:
     /// A segment (a chosen cut) that later free_segment tests must not meet other than at
     /// shared ends.
     void add_blocking_segment(GridCorner a, GridCorner b);
+    /// Undoes add_blocking_segment(a, b) (the same ends, in the same order).
+    void remove_blocking_segment(GridCorner a, GridCorner b);
 
     /// The ring edges in the buckets that meet the square of half-side `radius` around p
     /// (every edge that comes within `radius` of p, and some farther), each once, in ring
@@ -57,7 +59,11 @@ private:
     static constexpr std::size_t added = static_cast<std::size_t>(-1);  // ring of an added segment
     int bucket_;
     std::vector<const CornerRing*> rings_;
-    std::vector<std::pair<GridCorner, GridCorner>> added_;
+    struct Added {
+        GridCorner a, b;
+        bool active = true;
+    };
+    std::vector<Added> added_;
     std::map<std::pair<int, int>, std::vector<std::pair<std::size_t, std::size_t>>> buckets_;
 };
 

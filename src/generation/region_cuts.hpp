@@ -35,12 +35,22 @@ struct RingGraphState {
 /// connects nor is a bridge). O(rings + cuts).
 RingGraphState ring_graph_state(std::size_t rings, const std::vector<RegionCut>& cuts);
 
+struct OpeningsAdded {
+    std::size_t added = 0;
+    std::size_t doorways_dropped = 0;
+};
+
 /// Adds openings to `cuts` until the ring graph is connected and bridgeless: each from an
 /// unused corner of a leaf component to the nearest free point (a corner or an edge's
 /// lattice point) of another ring, preferring one that points away from the leaf's bridge.
-/// Each is added to `boundary` as a blocking segment. Returns how many were added.
-/// Throws std::logic_error when no free segment exists (the rings violate the
-/// preconditions of segment_free_space).
-std::size_t add_openings(RegionBoundary& boundary, std::vector<RegionCut>& cuts);
+/// Each is added to `boundary` as a blocking segment. When no free segment leaves the
+/// leaf (its free corners all lie in pockets its doorway cuts close off), a doorway cut
+/// touching it is dropped (one within one ring first) and the search repeats. Throws
+/// std::logic_error when none is left to drop (the rings violate the preconditions of
+/// segment_free_space).
+/// `start_radius`: the half-side of the first square searched; `min_pair_side`: the
+/// shortest side of an obstacle that two openings may leave from (see openings.cpp).
+OpeningsAdded add_openings(RegionBoundary& boundary, std::vector<RegionCut>& cuts, Int start_radius,
+                           Int min_pair_side);
 
 }  // namespace osmag::generation::detail

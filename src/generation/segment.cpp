@@ -30,17 +30,33 @@ double equivalent_aspect(double area, double perimeter) {
     return width > 0 ? length / width : 1.0;
 }
 
+bool below_minimum(const detail::TracedFace& face, const SegmentOptions& options) {
+    return double(face.twice_area) < 2 * options.min_area_cells * subpixel * subpixel;
+}
+
+// How many other faces share a cut with face f.
+std::size_t neighbours(const TracedFaces& traced, std::size_t f) {
+    std::vector<std::size_t> others;
+    for (const std::size_t c : traced.faces[f].cuts)
+        others.push_back(traced.cut_left[c] == f ? traced.cut_right[c] : traced.cut_left[c]);
+    std::sort(others.begin(), others.end());
+    return std::size_t(std::unique(others.begin(), others.end()) - others.begin());
+}
+
 class RegionSplitter {
 public:
     RegionSplitter(const SimplifiedRegion& region, const SegmentOptions& options) : options_(options) {
-        rings_.push_back(&region.outer);
-        for (const auto& hole : region.holes) rings_.push_back(&hole);
+        scaled_.push_back(scaled(region.outer));
+        for (const auto& hole : region.holes) scaled_.push_back(scaled(hole));
+        for (const auto& ring : scaled_) rings_.push_back(&ring);
         for (std::size_t r = 0; r < rings_.size(); ++r)
             for (const GridCorner c : *rings_[r]) ring_of_.emplace(key(c), r);
     }
 
-    /// Adds a doorway cut; a cut at a corner that already ends one is left out.
-    void add_doorway(GridCorner a, GridCorner b) {
+    /// Adds a doorway cut (in pixel corners); a cut at a corner that already ends one is
+    /// left out.
+    void add_doorway(GridCorner pixel_a, GridCorner pixel_b) {
+        const GridCorner a = scaled(pixel_a), b = scaled(pixel_b);
         const auto ra = ring_of_.find(key(a)), rb = ring_of_.find(key(b));
         if (ra == ring_of_.end() || rb == ring_of_.end())
             throw std::logic_error("segment_free_space: a doorway cut does not end at corners of its region");
@@ -50,16 +66,15 @@ public:
     }
 
     TracedFaces split(SegmentReport& report) {
-        detail::RegionBoundary boundary(rings_, 32);
+        detail::RegionBoundary boundary(rings_, 32 * subpixel);
         for (const RegionCut& cut : cuts_) boundary.add_blocking_segment(cut.a, cut.b);
-        report.openings_added += detail::add_openings(boundary, cuts_);
+        const auto openings = detail::add_openings(boundary, cuts_, 16 * subpixel,
+                                                    detail::Int(options_.min_pair_side_cells * subpixel));
+        report.openings_added += openings.added;
+        report.doorways_dropped += openings.doorways_dropped;
         for (;;) {
             TracedFaces traced = detail::trace_faces(rings_, cuts_);
-            if (!merge_smallest(traced)) {
-                for (const auto& face : traced.faces)
-                    if (double(face.twice_area) < 2 * options_.min_area_cells) ++report.small_faces_kept;
-                return traced;
-            }
+            if (!merge_smallest(traced)) return traced;
             ++report.faces_merged;
         }
     }
@@ -72,7 +87,7 @@ private:
     bool merge_smallest(const TracedFaces& traced) {
         std::vector<std::size_t> small;
         for (std::size_t f = 0; f < traced.faces.size(); ++f)
-            if (double(traced.faces[f].twice_area) < 2 * options_.min_area_cells) small.push_back(f);
+            if (below_minimum(traced.faces[f], options_)) small.push_back(f);
         std::stable_sort(small.begin(), small.end(), [&](std::size_t x, std::size_t y) {
             return traced.faces[x].twice_area < traced.faces[y].twice_area;
         });
@@ -98,27 +113,60 @@ private:
         return state.connected && state.bridges.empty();
     }
 
+    static GridCorner scaled(GridCorner c) { return {c.i * subpixel, c.j * subpixel}; }
+    static CornerRing scaled(const CornerRing& ring) {
+        CornerRing out;
+        for (const GridCorner c : ring) out.push_back(scaled(c));
+        return out;
+    }
+
     const SegmentOptions& options_;
+    std::vector<CornerRing> scaled_;
     std::vector<const CornerRing*> rings_;
     std::unordered_map<std::uint64_t, std::size_t> ring_of_;
     std::vector<RegionCut> cuts_;
 };
 
+// Appends the region's faces and cuts. A face that could not be merged (every cut of it
+// is needed to keep the others simple), smaller than drop_area_cells and with at most one
+// neighbour (a sliver between a table and a wall) is dropped with its cuts, like a free
+// speck: its free space belongs to no area. Larger ones, and those that join two or more
+// neighbours, stay.
 void append_region(std::size_t region, const RegionSplitter& splitter, const TracedFaces& traced,
                    const SegmentOptions& options, Segmentation& out) {
-    const std::size_t base = out.faces.size();
-    for (const auto& face : traced.faces) {
+    constexpr std::size_t dropped = static_cast<std::size_t>(-1);
+    const std::size_t first = out.faces.size();
+    std::vector<std::size_t> index(traced.faces.size(), dropped);
+    for (std::size_t t = 0; t < traced.faces.size(); ++t) {
+        const auto& face = traced.faces[t];
+        const double cells = double(face.twice_area) / (2.0 * subpixel * subpixel);
+        if (cells < options.drop_area_cells && neighbours(traced, t) <= 1) {
+            ++out.report.small_faces_dropped;
+            out.report.small_face_cells_dropped += cells;
+            continue;
+        }
+        if (below_minimum(face, options)) ++out.report.small_faces_kept;
         SegmentFace f;
         f.region = region;
         f.ring = face.ring;
         f.twice_area = face.twice_area;
         f.aspect = equivalent_aspect(double(face.twice_area) / 2, face.perimeter);
-        f.kind = f.aspect >= options.corridor_min_aspect ? FaceKind::corridor : FaceKind::room;
+        index[t] = out.faces.size();
         out.faces.push_back(std::move(f));
     }
     const auto& cuts = splitter.cuts();
-    for (std::size_t c = 0; c < cuts.size(); ++c)
-        out.cuts.push_back({base + traced.cut_left[c], base + traced.cut_right[c], cuts[c].a, cuts[c].b, cuts[c].kind});
+    std::vector<std::size_t> passages(out.faces.size(), 0);
+    for (std::size_t c = 0; c < cuts.size(); ++c) {
+        const std::size_t left = index[traced.cut_left[c]], right = index[traced.cut_right[c]];
+        if (left == dropped || right == dropped) continue;
+        out.cuts.push_back({left, right, cuts[c].a, cuts[c].b, cuts[c].kind});
+        ++passages[left], ++passages[right];
+    }
+    for (std::size_t f = first; f < out.faces.size(); ++f) {
+        auto& face = out.faces[f];
+        const bool corridor = face.aspect >= options.corridor_min_aspect && passages[f] >= options.corridor_min_passages;
+        face.kind = corridor ? FaceKind::corridor : FaceKind::room;
+    }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <deque>
 #include <string>
@@ -40,15 +41,16 @@ std::size_t validation_errors(const osmag::model::Map& map) {
 std::vector<char> inside_faces(const OccupancyGrid& grid, const Segmentation& seg) {
     std::vector<char> inside(std::size_t(grid.width()) * std::size_t(grid.height()), 0);
     for (const auto& face : seg.faces) {
+        const double s = subpixel;
         int lo = grid.height(), hi = 0;
-        for (const auto c : face.ring) lo = std::min(lo, c.j), hi = std::max(hi, c.j);
+        for (const auto c : face.ring) lo = std::min(lo, int(std::floor(c.j / s))), hi = std::max(hi, int(std::ceil(c.j / s)));
         for (int j = std::max(lo, 0); j < std::min(hi, grid.height()); ++j) {
-            const double y = j + 0.5;
+            const double y = (j + 0.5) * s;
             std::vector<double> xs;
             for (std::size_t k = 0; k < face.ring.size(); ++k) {
                 const auto a = face.ring[k], b = face.ring[(k + 1) % face.ring.size()];
                 if ((a.j <= y) == (b.j <= y)) continue;
-                xs.push_back(a.i + (y - a.j) * (b.i - a.i) / double(b.j - a.j));
+                xs.push_back((a.i + (y - a.j) * (b.i - a.i) / double(b.j - a.j)) / s);
             }
             std::sort(xs.begin(), xs.end());
             for (std::size_t s = 0; s + 1 < xs.size(); s += 2)
@@ -95,8 +97,50 @@ struct FloorScore {
     GenerateReport report;
 };
 
-FloorScore score_floor(const osmag::model::Map& truth, double level, GenerateOptions options = {}) {
-    const auto raster = rasterize_level(truth.graph, level);
+// What a cluttered floor adds to a rasterised one: a table (1.0 m × 0.6 m, occupied) at
+// the middle of every room, away from its door, and speckle: `speckle` of the free
+// pixels turned occupied, chosen by a fixed linear congruential sequence.
+struct Clutter {
+    bool tables = false;
+    double speckle = 0.0;
+};
+
+void add_clutter(OccupancyGrid& grid, const osmag::model::AreaGraph& graph, double level, const Clutter& clutter) {
+    const double res = grid.resolution();
+    if (clutter.tables)
+        for (const auto& area : graph.areas()) {
+            if (area.type != osmag::model::AreaType::room || !area.levels.contains(level)) continue;
+            // The area's centroid (the door nodes on its boundary would pull a vertex mean).
+            double twice = 0, cx = 0, cy = 0;
+            for (std::size_t k = 0; k < area.polygon.size(); ++k) {
+                const auto& a = area.polygon[k];
+                const auto& b = area.polygon[(k + 1) % area.polygon.size()];
+                const double cross = a.x * b.y - b.x * a.y;
+                twice += cross, cx += (a.x + b.x) * cross, cy += (a.y + b.y) * cross;
+            }
+            cx /= 3 * twice, cy /= 3 * twice;
+            const int i0 = int(std::floor((cx - 0.5 - grid.origin().x) / res));
+            const int j0 = int(std::floor((cy - 0.3 - grid.origin().y) / res));
+            for (int j = j0; j < j0 + int(std::lround(0.6 / res)); ++j)
+                for (int i = i0; i < i0 + int(std::lround(1.0 / res)); ++i) grid.set(i, j, Cell::occupied);
+        }
+    if (clutter.speckle > 0) {
+        std::uint64_t state = 12345;
+        const std::size_t free = grid.count(Cell::free);
+        const auto wanted = static_cast<std::size_t>(clutter.speckle * double(free));
+        for (std::size_t made = 0; made < wanted;) {
+            state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+            const std::size_t c = std::size_t(state >> 33) % grid.cells().size();
+            const int i = int(c % std::size_t(grid.width())), j = int(c / std::size_t(grid.width()));
+            if (grid.at(i, j) == Cell::free) grid.set(i, j, Cell::occupied), ++made;
+        }
+    }
+}
+
+FloorScore score_floor(const osmag::model::Map& truth, double level, GenerateOptions options = {},
+                       Clutter clutter = {}) {
+    auto raster = rasterize_level(truth.graph, level);
+    add_clutter(raster.grid, truth.graph, level, clutter);
     options.origin = truth.graph.frame().origin();
     options.level = osmag::model::level_to_string(level);
     const auto generated = generate_osmag(raster.grid, options);
@@ -144,6 +188,22 @@ TEST_CASE("campus floors of other sizes, doors 0.8 to 2.0 m, corridors 2.0 to 3.
     }
 }
 
+TEST_CASE("campus floors with tables in every room and speckle noise", "[generation][generate]") {
+    osmag::mapgen::Layout layout;
+    layout.rooms = 5;
+    const auto truth = load(osmag::mapgen::generate_map(layout).document);
+    for (const Clutter clutter : {Clutter{true, 0.0}, Clutter{false, 0.0005}, Clutter{true, 0.0005}}) {
+        for (double level = 1; level <= 2; ++level) {
+            INFO("tables " << clutter.tables << ", speckle " << clutter.speckle << ", level " << level);
+            const auto s = score_floor(*truth, level, {}, clutter);
+            CHECK(s.errors == 0);
+            CHECK(s.compare.room_precision >= 0.85);
+            CHECK(s.compare.room_recall >= 0.85);
+            CHECK(s.compare.doorway_recall >= 0.9);
+        }
+    }
+}
+
 TEST_CASE("a map-frame point comes back at the same local point to 1 mm", "[generation][generate]") {
     // A rotated grid pose, a yaw and an origin far from (0, 0).
     const auto grid = grid_from({"##########", "#........#", "#...##...#", "#........#", "##########"}, 0.1,
@@ -163,7 +223,7 @@ TEST_CASE("a map-frame point comes back at the same local point to 1 mm", "[gene
         REQUIRE(polygon.size() >= face.ring.size());
         for (std::size_t k = 0; k < face.ring.size(); ++k) {
             // Independently: the grid's pose, then the yaw.
-            const double u = face.ring[k].i * 0.1, v = face.ring[k].j * 0.1;
+            const double u = face.ring[k].i * 0.1 / subpixel, v = face.ring[k].j * 0.1 / subpixel;
             const double mx = 12.5 + std::cos(0.3) * u - std::sin(0.3) * v;
             const double my = -3.25 + std::sin(0.3) * u + std::cos(0.3) * v;
             CHECK(std::abs(polygon[k].x - (std::cos(yaw) * mx - std::sin(yaw) * my)) < 1e-3);
@@ -201,7 +261,7 @@ TEST_CASE("Nav2's maps: free space kept, obstacles kept out, 0 validation errors
         const char* file;
         std::size_t rooms, corridors, doorways, openings;
     };
-    for (const Expected e : {Expected{"depot.yaml", 9, 8, 17, 14}, Expected{"warehouse.yaml", 0, 14, 12, 25},
+    for (const Expected e : {Expected{"depot.yaml", 11, 6, 14, 10}, Expected{"warehouse.yaml", 5, 4, 0, 16},
                              Expected{"tb3_sandbox.yaml", 2, 2, 12, 0}}) {
         GRID_OR_SKIP(yaml, e.file);
         INFO(e.file);

@@ -40,6 +40,18 @@ Polygon polygon(const CornerRing& ring) {
     return p;
 }
 
+// A face's ring in pixels: "(i,j)" for whole corners, "(i+k/256,j)" otherwise.
+std::string pixels(const CornerRing& ring) {
+    const auto coordinate = [](int v) {
+        const int whole = v >= 0 ? v / subpixel : -((-v + subpixel - 1) / subpixel);
+        const int rest = v - whole * subpixel;
+        return std::to_string(whole) + (rest ? "+" + std::to_string(rest) + "/256" : "");
+    };
+    std::string out;
+    for (const auto c : ring) out += "(" + coordinate(c.i) + "," + coordinate(c.j) + ")";
+    return out;
+}
+
 bool has_vertex(const SegmentFace& face, GridCorner c) {
     return std::find(face.ring.begin(), face.ring.end(), c) != face.ring.end();
 }
@@ -47,7 +59,7 @@ bool has_vertex(const SegmentFace& face, GridCorner c) {
 void check_segmentation(const SimplifiedFreeSpace& space, const Segmentation& seg) {
     std::vector<std::int64_t> region_twice(space.regions.size(), 0);
     for (const auto& face : seg.faces) {
-        INFO(text(face.ring));
+        INFO(pixels(face.ring));
         const Polygon p = polygon(face.ring);
         REQUIRE(p.is_simple());
         CHECK(p.orientation() == CGAL::COUNTERCLOCKWISE);
@@ -56,11 +68,17 @@ void check_segmentation(const SimplifiedFreeSpace& space, const Segmentation& se
         REQUIRE(face.region < space.regions.size());
         region_twice[face.region] += face.twice_area;
     }
+    // The faces and the slivers dropped tile the regions exactly.
+    std::int64_t all = 0, expected_all = 0;
+    constexpr std::int64_t scale2 = std::int64_t{subpixel} * subpixel;
     for (std::size_t r = 0; r < space.regions.size(); ++r) {
-        std::int64_t expected = twice_area(space.regions[r].outer);
-        for (const auto& hole : space.regions[r].holes) expected += twice_area(hole);  // holes are clockwise
-        CHECK(region_twice[r] == expected);
+        std::int64_t expected = twice_area(space.regions[r].outer) * scale2;
+        for (const auto& hole : space.regions[r].holes) expected += twice_area(hole) * scale2;  // holes are clockwise
+        CHECK(region_twice[r] <= expected);
+        all += region_twice[r];
+        expected_all += expected;
     }
+    CHECK(double(all) + 2 * seg.report.small_face_cells_dropped * double(scale2) == Approx(double(expected_all)));
     for (const auto& cut : seg.cuts) {
         REQUIRE(cut.face_left < seg.faces.size());
         REQUIRE(cut.face_right < seg.faces.size());
@@ -95,8 +113,8 @@ TEST_CASE("two rooms joined by a door are two faces and one doorway", "[generati
     const auto seg = segment(space, 3.0);
     check_segmentation(space, seg);
     REQUIRE(seg.faces.size() == 2);
-    CHECK(text(seg.faces[0].ring) == "(1,1)(10,1)(10,2)(10,4)(10,6)(1,6)");
-    CHECK(text(seg.faces[1].ring) == "(11,1)(21,1)(21,6)(11,6)(11,4)(10,4)(10,2)(11,2)");
+    CHECK(pixels(seg.faces[0].ring) == "(1,1)(10,1)(10,2)(10,4)(10,6)(1,6)");
+    CHECK(pixels(seg.faces[1].ring) == "(11,1)(21,1)(21,6)(11,6)(11,4)(10,4)(10,2)(11,2)");
     REQUIRE(seg.cuts.size() == 1);
     CHECK(seg.cuts[0].kind == CutKind::doorway);
     CHECK(seg.report.openings_added == 0);
@@ -113,20 +131,71 @@ TEST_CASE("a pillar inside a room splits it into two faces joined by two opening
     REQUIRE(seg.faces.size() == 2);
     REQUIRE(seg.cuts.size() == 2);
     for (const auto& cut : seg.cuts) CHECK(cut.kind == CutKind::opening);
-    // Shortest first: from a pillar corner straight down to the wall (2 cells; ties go to
-    // the first corner); the second leaves the pillar's other west corner upwards, away
-    // from the first, and ends inside the north wall's edge (a new vertex of the ring).
-    CHECK(text(seg.faces[0].ring) == "(1,1)(5,1)(5,3)(5,5)(5,7)(1,7)");
-    CHECK(text(seg.faces[1].ring) == "(5,1)(11,1)(11,7)(5,7)(5,5)(7,5)(7,3)(5,3)");
+    // Both from the ends of one side of the pillar, each straight to the nearest wall, on
+    // the side that closes off least: the 2 × 2 gap north of it (its north side's pair ends
+    // inside the north wall's edge: new vertices of that ring). The rest of the room stays
+    // one face around the pillar.
+    CHECK(pixels(seg.faces[0].ring) == "(1,1)(11,1)(11,7)(7,7)(7,5)(7,3)(5,3)(5,5)(5,7)(1,7)");
+    CHECK(pixels(seg.faces[1].ring) == "(5,5)(7,5)(7,7)(5,7)");
+}
+
+TEST_CASE("obstacles simplified to slivers, with notches closed by doorway cuts", "[generation][segment]") {
+    // Found by fuzz_grid: simplified at 2 cells, the largest obstacle's free corners lie in
+    // two notches that doorway cuts close off (openings once found none and threw).
+    const auto grid = grid_from({
+        "..##############################################",
+        "############..................##################",
+        "######################################..........",
+        "......###..................#####################",
+        "################################################",
+        "#####################################....#######",
+        "####################............................",
+        "................................................",
+        "................................................",
+        "................................................",
+        "............##############..###.................",
+        ".....#................#.........................",
+        ".........#####.#.#####.#####....................",
+        ".........####################...................",
+        "..........##########............................",
+        ".##.......###..#...#............................",
+        "....#...#.............................##########",
+        "#...........#.###..##..#.....#########..........",
+        "...................##.......###..#...#..........",
+        "......................#...#.....................",
+        "........###########...........#.###..##..#......",
+        "..............................##.#..##.#...#....",
+        ".#..............................################",
+        "################################################"
+});
+    FreeSpaceOptions noise;
+    noise.min_region_cells = noise.min_obstacle_cells = 4;
+    SimplifyOptions simplify;
+    simplify.tolerance_cells = 2.0;
+    const auto space = simplify_free_space(trace_free_space(grid, noise), simplify);
+    REQUIRE(space.regions.at(0).holes.size() == 3);
+    DoorwayOptions doors;
+    doors.max_width_cells = 5.0;
+    doors.min_side_cells = 4.0;
+    doors.max_wall_gap_cells = 7.0;
+    doors.min_wall_run_cells = 4.0;
+    const auto cuts = doorway_cuts(space, doors);
+    CHECK(cuts.size() == 5);
+    SegmentOptions options;
+    options.min_area_cells = 12.0;
+    const auto seg = segment_free_space(space, cuts, options);
+    check_segmentation(space, seg);
+    CHECK(seg.report.doorways_dropped == 0);
+    CHECK(seg.report.openings_added == 3);
 }
 
 TEST_CASE("Nav2's maps: simple faces that tile the free space", "[generation][segment][real]") {
     struct Expected {
         const char* file;
-        std::size_t faces, cuts, openings, merged, small_kept;
+        std::size_t faces, cuts, openings, merged, small_dropped, small_kept;
     };
-    for (const Expected e : {Expected{"depot.yaml", 17, 31, 19, 6, 8}, Expected{"warehouse.yaml", 14, 37, 26, 5, 8},
-                             Expected{"tb3_sandbox.yaml", 4, 12, 0, 2, 0}}) {
+    for (const Expected e : {Expected{"depot.yaml", 17, 17, 29, 2, 14, 12}, Expected{"warehouse.yaml", 9, 16, 33, 1, 16, 0},
+                             Expected{"tb3_sandbox.yaml", 4, 12, 0, 2, 0, 0}}) {
         const char* file = e.file;
         GRID_OR_SKIP(yaml, file);
         INFO(file);
@@ -138,12 +207,15 @@ TEST_CASE("Nav2's maps: simple faces that tile the free space", "[generation][se
         doors.min_side_cells = 1.0 / cell_m2;
         SegmentOptions options;
         options.min_area_cells = 2.0 / cell_m2;
+        options.drop_area_cells = 1.0 / cell_m2;
+        options.min_pair_side_cells = 0.5 / grid.resolution();
         const auto seg = segment_free_space(space, doorway_cuts(space, doors), options);
         check_segmentation(space, seg);
         CHECK(seg.faces.size() == e.faces);
         CHECK(seg.cuts.size() == e.cuts);
         CHECK(seg.report.openings_added == e.openings);
         CHECK(seg.report.faces_merged == e.merged);
+        CHECK(seg.report.small_faces_dropped == e.small_dropped);
         CHECK(seg.report.small_faces_kept == e.small_kept);
     }
 }

@@ -1,10 +1,19 @@
 // generation benchmarks: rasterising a floor of the real map (target <= 50 ms for
 // BM_RasterizeRealMapFloor), reading Nav2's largest demo grid, tracing its free space and
-// simplifying the rings and finding its doorway cuts.
+// simplifying the rings and finding its doorway cuts; the whole of `osmag generate` on it
+// and on floors of 1000 × 1000 and 4000 × 4000 px (targets <= 1 s and <= 15 s, peak
+// memory <= 1 GB: run one at a time with --benchmark_filter for the peak_rss_mb counter).
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <string>
+
+#include "generator/map_generator.hpp"
+#include "osmag/generation/generate.hpp"
+#include "osmag/io/writer.hpp"
+#include "osmag/model/map.hpp"
 
 #include "bench_support.hpp"
 #include "osmag/generation/doorways.hpp"
@@ -107,5 +116,51 @@ void BM_DoorwayCutsNav2Warehouse(benchmark::State& state) {
     state.counters["cuts"] = static_cast<double>(cuts);
 }
 BENCHMARK(BM_DoorwayCutsNav2Warehouse)->Unit(benchmark::kMillisecond);
+
+/// The process's peak resident memory so far, in MB.
+double peak_rss_mb() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+void report_generated(benchmark::State& state, const osmag::generation::GeneratedMap& map, std::size_t pixels) {
+    const auto& r = map.report;
+    state.counters["pixels"] = static_cast<double>(pixels);
+    state.counters["areas"] = static_cast<double>(r.rooms + r.corridors);
+    state.counters["doorways"] = static_cast<double>(r.doorways);
+    state.counters["openings"] = static_cast<double>(r.openings);
+    state.counters["peak_rss_mb"] = peak_rss_mb();
+}
+
+/// osmag generate on the warehouse at the defaults (grid read beforehand).
+void BM_GenerateNav2Warehouse(benchmark::State& state) {
+    const std::string path = warehouse_yaml(state);
+    if (path.empty()) return;
+    const auto grid = osmag::generation::read_grid_yaml(path);
+    for (auto _ : state) benchmark::DoNotOptimize(osmag::generation::generate_osmag(grid).document.nodes.size());
+    report_generated(state, osmag::generation::generate_osmag(grid), grid.cells().size());
+}
+BENCHMARK(BM_GenerateNav2Warehouse)->Unit(benchmark::kMillisecond);
+
+/// A floor of side × side px at 0.05 m: the bundled campus's level 1 rasterised (1206 ×
+/// 256 px: two buildings of 20 rooms, corridors, wells) and tiled, so that it is as dense
+/// in rooms and doors as a real office floor (about 1,100 areas at 4000 px).
+osmag::generation::OccupancyGrid tiled_floor(int side) {
+    const auto campus = osmag::model::Map::from_string(
+        osmag::io::write_string(osmag::mapgen::generate_map({}).document), "campus.osm");
+    const auto tile = osmag::generation::rasterize_level(campus->graph, 1.0).grid;
+    osmag::generation::OccupancyGrid grid(side, side, tile.resolution(), {});
+    for (int j = 0; j < side; ++j)
+        for (int i = 0; i < side; ++i) grid.set(i, j, tile.at(i % tile.width(), j % tile.height()));
+    return grid;
+}
+
+void BM_GenerateTiledFloor(benchmark::State& state) {
+    const auto grid = tiled_floor(static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(osmag::generation::generate_osmag(grid).document.nodes.size());
+    report_generated(state, osmag::generation::generate_osmag(grid), grid.cells().size());
+}
+BENCHMARK(BM_GenerateTiledFloor)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace

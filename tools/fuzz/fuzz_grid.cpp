@@ -3,17 +3,21 @@
 // may leave the reader; a grid that decodes has width · height cells within the limits, and
 // written as map_server files it reads back as the same cells (trinary, 8 bit); its traced
 // free space encloses exactly its free cells, simplified keeps every ring's orientation,
-// and its doorway cuts are within the width asked for.
+// its doorway cuts are within the width asked for, and its faces tile the free space.
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fuzz_support.hpp"
 #include "osmag/generation/doorways.hpp"
 #include "osmag/generation/free_space.hpp"
+#include "osmag/generation/generate.hpp"
 #include "osmag/generation/occupancy_grid.hpp"
 #include "osmag/generation/simplify.hpp"
+#include "osmag/io/writer.hpp"
 
 namespace {
 
@@ -25,6 +29,19 @@ GridLimits fuzz_limits() {
     limits.max_side = 4096;
     limits.max_cells = std::uint64_t{1} << 22;
     return limits;
+}
+
+void check_segmentation(const OccupancyGrid& grid, const SimplifiedFreeSpace& simple,
+                        const std::vector<DoorwayCut>& cuts, std::size_t noise);
+
+// Twice the signed area (simplified rings are not rectilinear: halves occur).
+std::int64_t twice_area(const CornerRing& ring) {
+    std::int64_t twice = 0;
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+        const auto a = ring[k], b = ring[(k + 1) % ring.size()];
+        twice += std::int64_t{a.i} * b.j - std::int64_t{b.i} * a.j;
+    }
+    return twice;
 }
 
 void check_round_trip(const OccupancyGrid& grid) {
@@ -64,18 +81,51 @@ void check_free_space(const OccupancyGrid& grid, std::size_t noise) {
     OSMAG_FUZZ_CHECK(simple.regions.size() == space.regions.size());
     OSMAG_FUZZ_CHECK(simple.report.corners_after <= simple.report.corners_before);
     for (const auto& region : simple.regions) {
-        OSMAG_FUZZ_CHECK(region.outer.size() >= 3 && signed_area_cells(region.outer) > 0);
-        for (const auto& hole : region.holes) OSMAG_FUZZ_CHECK(hole.size() >= 3 && signed_area_cells(hole) < 0);
+        OSMAG_FUZZ_CHECK(region.outer.size() >= 3 && twice_area(region.outer) > 0);
+        for (const auto& hole : region.holes) OSMAG_FUZZ_CHECK(hole.size() >= 3 && twice_area(hole) < 0);
     }
     DoorwayOptions doorways;
     doorways.max_width_cells = 1.0 + static_cast<double>(noise);
     doorways.min_side_cells = static_cast<double>(noise);
     doorways.max_wall_gap_cells = 3.0 + static_cast<double>(noise);
     doorways.min_wall_run_cells = static_cast<double>(noise);
-    for (const auto& cut : doorway_cuts(simple, doorways)) {
+    const auto cuts = doorway_cuts(simple, doorways);
+    for (const auto& cut : cuts) {
         OSMAG_FUZZ_CHECK(cut.region < simple.regions.size() && cut.a != cut.b);
         OSMAG_FUZZ_CHECK(cut.width_cells > 0 && cut.width_cells <= doorways.max_wall_gap_cells);
     }
+    check_segmentation(grid, simple, cuts, noise);
+}
+
+// Split into faces (a broken precondition would throw std::logic_error: a finding), the
+// faces tile every region exactly, and the floor document writes.
+void check_segmentation(const OccupancyGrid& grid, const SimplifiedFreeSpace& simple,
+                        const std::vector<DoorwayCut>& cuts, std::size_t noise) {
+    SegmentOptions options;
+    options.min_area_cells = 3.0 * static_cast<double>(noise);
+    const auto seg = segment_free_space(simple, cuts, options);
+    std::vector<std::int64_t> twice(simple.regions.size(), 0);
+    for (const auto& face : seg.faces) {
+        OSMAG_FUZZ_CHECK(face.region < simple.regions.size() && face.twice_area > 0 && face.ring.size() >= 3);
+        twice[face.region] += face.twice_area;
+    }
+    // The faces and the slivers dropped tile every region exactly.
+    constexpr std::int64_t scale2 = std::int64_t{subpixel} * subpixel;
+    std::int64_t all = 0, expected_all = 0;
+    for (std::size_t r = 0; r < simple.regions.size(); ++r) {
+        std::int64_t expected = twice_area(simple.regions[r].outer) * scale2;
+        for (const auto& hole : simple.regions[r].holes) expected += twice_area(hole) * scale2;
+        OSMAG_FUZZ_CHECK(twice[r] <= expected);
+        all += twice[r];
+        expected_all += expected;
+    }
+    OSMAG_FUZZ_CHECK(std::abs(static_cast<double>(all) + 2 * seg.report.small_face_cells_dropped * scale2 -
+                              static_cast<double>(expected_all)) <= 1e-6 * static_cast<double>(expected_all));
+    for (const auto& cut : seg.cuts)
+        OSMAG_FUZZ_CHECK(cut.face_left < seg.faces.size() && cut.face_right < seg.faces.size() &&
+                         cut.face_left != cut.face_right);
+    const auto xml = osmag::io::write_string(floor_document(grid, seg, GenerateOptions{}));
+    OSMAG_FUZZ_CHECK(!xml.empty());
 }
 
 }  // namespace

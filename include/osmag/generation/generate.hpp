@@ -68,8 +68,8 @@ GeneratedMap generate_osmag(const OccupancyGrid& grid, const GenerateOptions& op
 io::Document floor_document(const OccupancyGrid& grid, const Segmentation& segmentation,
                             const GenerateOptions& options);
 
-/// Where pixel corner c lies in the written map's local frame: the grid's pose, then the
-/// yaw. In metres.
-model::LocalPoint local_corner(const OccupancyGrid& grid, GridCorner c, double yaw_deg) noexcept;
+/// Where the point c (pixel corners times `subpixel`, as in a Segmentation) lies in the
+/// written map's local frame: the grid's pose, then the yaw. In metres.
+model::LocalPoint local_subpixel_corner(const OccupancyGrid& grid, GridCorner c, double yaw_deg) noexcept;
 
 }  // namespace osmag::generation
