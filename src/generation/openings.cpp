@@ -107,7 +107,7 @@ private:
         std::optional<Candidate> fallback;
         bool last_round = false;
         for (Int radius = start_radius_;; radius *= 4) {
-            const bool everything = radius >= (Int{1} << 31);
+            const bool everything = radius > boundary_.extent();
             std::vector<Candidate> candidates = collect(component, leaf, radius);
             std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
                 return std::tie(x.length2, x.ring_a, x.corner, x.b.i, x.b.j) <
@@ -115,7 +115,7 @@ private:
             });
             for (const Candidate& c : candidates) {
                 if (!everything && c.length2 > radius * radius) break;
-                if (used_.count(key(c.b)) || !boundary_.free_segment(c.a, c.b, c.b_on)) continue;
+                if (used_.count(key(c.b)) || !free(c)) continue;
                 if (!bridge || beside(component, leaf, cuts_[*bridge], c)) return c;
                 if (!fallback) fallback = c;
             }
@@ -124,6 +124,17 @@ private:
             if (everything) break;
         }
         return fallback;
+    }
+
+    // The candidate lies in the free space: first the cheap tests at its two ends.
+    bool free(const Candidate& c) const {
+        if (!boundary_.opens_into_free(c.ring_a, c.corner, c.b)) return false;
+        if (c.b_on) {
+            if (orient(boundary_.at(c.ring_b, c.b_index), boundary_.at(c.ring_b, c.b_index + 1), c.a) <= 0) return false;
+        } else if (!boundary_.opens_into_free(c.ring_b, c.b_index, c.a)) {
+            return false;
+        }
+        return boundary_.free_segment(c.a, c.b, c.b_on);
     }
 
     // Candidate c leaves a corner next to the bridge's end on the leaf and reaches the
@@ -225,39 +236,47 @@ private:
                                           std::size_t k) const {
         if (used_.count(key(boundary_.at(r, k)))) return std::nullopt;
         for (Int radius = start_radius_;; radius *= 4) {
-            const bool everything = radius >= (Int{1} << 31);
+            const bool everything = radius > boundary_.extent();
             std::vector<Candidate> candidates = collect(component, leaf, radius, std::make_pair(r, k));
             std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
                 return std::tie(x.length2, x.b.i, x.b.j) < std::tie(y.length2, y.b.i, y.b.j);
             });
             for (const Candidate& c : candidates) {
                 if (!everything && c.length2 > radius * radius) break;
-                if (!used_.count(key(c.b)) && boundary_.free_segment(c.a, c.b, c.b_on)) return c;
+                if (!used_.count(key(c.b)) && free(c)) return c;
             }
             if (everything) return std::nullopt;
         }
     }
 
+    // The candidates from the leaf's unused corners (or from one corner, `only`) to the
+    // edges near them of rings outside the leaf.
     std::vector<Candidate> collect(const std::vector<std::size_t>& component, std::size_t leaf, Int radius,
                                    std::optional<std::pair<std::size_t, std::size_t>> only = std::nullopt) const {
         std::vector<Candidate> out;
-        std::vector<std::pair<GridCorner, bool>> targets;
         const auto& rings = boundary_.rings();
-        for (std::size_t r = 0; r < rings.size(); ++r) {
-            if (component[r] != leaf || (only && only->first != r)) continue;
-            for (std::size_t k = 0; k < rings[r]->size(); ++k) {
-                const GridCorner a = boundary_.at(r, k);
-                if (used_.count(key(a)) || (only && only->second != k)) continue;
-                for (const EdgeRef edge : boundary_.edges_near(a, radius)) {
-                    if (component[edge.ring] == leaf) continue;
-                    edge_targets(boundary_, edge.ring, edge.k, a, targets);
-                    for (const auto& [b, inside_edge] : targets)
-                        out.push_back({distance2(a, b), r, k, a, b, edge.ring,
-                                       inside_edge ? std::optional<EdgeRef>(edge) : std::nullopt, edge.k});
-                }
-            }
+        if (only) {
+            collect_from(component, leaf, radius, only->first, only->second, out);
+            return out;
         }
+        for (std::size_t r = 0; r < rings.size(); ++r)
+            if (component[r] == leaf)
+                for (std::size_t k = 0; k < rings[r]->size(); ++k) collect_from(component, leaf, radius, r, k, out);
         return out;
+    }
+
+    void collect_from(const std::vector<std::size_t>& component, std::size_t leaf, Int radius, std::size_t r,
+                      std::size_t k, std::vector<Candidate>& out) const {
+        const GridCorner a = boundary_.at(r, k);
+        if (used_.count(key(a))) return;
+        std::vector<std::pair<GridCorner, bool>> targets;
+        for (const EdgeRef edge : boundary_.edges_near(a, radius)) {
+            if (component[edge.ring] == leaf) continue;
+            edge_targets(boundary_, edge.ring, edge.k, a, targets);
+            for (const auto& [b, inside_edge] : targets)
+                out.push_back({distance2(a, b), r, k, a, b, edge.ring,
+                               inside_edge ? std::optional<EdgeRef>(edge) : std::nullopt, edge.k});
+        }
     }
 
     void add(const Candidate& c) {

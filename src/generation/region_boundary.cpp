@@ -24,11 +24,24 @@ RegionBoundary::RegionBoundary(std::vector<const CornerRing*> rings, int bucket)
     : bucket_(std::max(bucket, 1)), rings_(std::move(rings)) {
     for (std::size_t r = 0; r < rings_.size(); ++r)
         for (std::size_t k = 0; k < rings_[r]->size(); ++k) add_to_buckets(at(r, k), at(r, k + 1), r, k);
+    if (!rings_.empty() && !rings_.front()->empty()) {
+        int i0 = rings_.front()->front().i, i1 = i0, j0 = rings_.front()->front().j, j1 = j0;
+        for (const auto* ring : rings_)
+            for (const GridCorner c : *ring) i0 = std::min(i0, c.i), i1 = std::max(i1, c.i), j0 = std::min(j0, c.j), j1 = std::max(j1, c.j);
+        extent_ = (Int{i1} - i0) + (Int{j1} - j0);
+    }
 }
 
 bool RegionBoundary::reflex(std::size_t ring, std::size_t k) const {
     const std::size_t n = rings_[ring]->size();
     return orient(at(ring, k + n - 1), at(ring, k), at(ring, k + 1)) < 0;
+}
+
+bool RegionBoundary::opens_into_free(std::size_t ring, std::size_t k, GridCorner q) const {
+    const std::size_t n = rings_[ring]->size();
+    const GridCorner p = at(ring, k + n - 1), c = at(ring, k), next = at(ring, k + 1);
+    const bool after_p = orient(p, c, q) > 0, before_next = orient(c, next, q) > 0;
+    return orient(p, c, next) > 0 ? after_p && before_next : after_p || before_next;
 }
 
 void RegionBoundary::add_blocking_segment(GridCorner a, GridCorner b) {

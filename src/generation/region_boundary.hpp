@@ -30,10 +30,18 @@ public:
     RegionBoundary(std::vector<const CornerRing*> rings, int bucket);
 
     const std::vector<const CornerRing*>& rings() const noexcept { return rings_; }
+    /// The width plus the height of the rings' bounding box: no two points of the region
+    /// are farther apart.
+    Int extent() const noexcept { return extent_; }
     GridCorner at(std::size_t ring, std::size_t k) const { return (*rings_[ring])[k % rings_[ring]->size()]; }
 
     /// Free space turns around an obstacle at this corner: the ring turns right there.
     bool reflex(std::size_t ring, std::size_t k) const;
+
+    /// The segment from corner (ring, k) towards q starts into the free space: q lies in
+    /// the free sector between the corner's two edges. A necessary condition of
+    /// free_segment, and much cheaper. O(1).
+    bool opens_into_free(std::size_t ring, std::size_t k, GridCorner q) const;
 
     /// The open segment pq lies in the free space and meets neither the boundary nor an
     /// added segment other than at p and q. With `q_on`, q lies inside that ring edge (not
@@ -58,6 +66,7 @@ private:
 
     static constexpr std::size_t added = static_cast<std::size_t>(-1);  // ring of an added segment
     int bucket_;
+    Int extent_ = 0;
     std::vector<const CornerRing*> rings_;
     struct Added {
         GridCorner a, b;

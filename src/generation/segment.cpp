@@ -66,9 +66,9 @@ public:
     }
 
     TracedFaces split(SegmentReport& report) {
-        detail::RegionBoundary boundary(rings_, 32 * subpixel);
+        detail::RegionBoundary boundary(rings_, 16 * subpixel);
         for (const RegionCut& cut : cuts_) boundary.add_blocking_segment(cut.a, cut.b);
-        const auto openings = detail::add_openings(boundary, cuts_, 16 * subpixel,
+        const auto openings = detail::add_openings(boundary, cuts_, 4 * subpixel,
                                                     detail::Int(options_.min_pair_side_cells * subpixel));
         report.openings_added += openings.added;
         report.doorways_dropped += openings.doorways_dropped;
