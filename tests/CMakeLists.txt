@@ -23,9 +23,9 @@ set(OSMAG_TEST_EXTRA_passages osmag_validation)
 # The cli program runs build/bin/osmag on maps of every kind, including the planning tests'
 # building (tests/planning/building_map.cpp) and generated maps.
 set(OSMAG_TEST_EXTRA_cli osmag osmag_mapgen)
-# The generation tests validate the maps they generate (a test-only dependency) and
+# The generation tests validate and plan on the maps they generate (test-only) and
 # rasterise generated campuses.
-set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_mapgen)
+set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_planning osmag_mapgen)
 set(OSMAG_TEST_SOURCES_cli
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/building_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/planning_support.cpp)

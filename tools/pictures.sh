@@ -3,6 +3,9 @@
 #   campus-route.png     the bundled example, both floors, the route of tools/example.sh
 #   real-route.png       the real map, a route from building F (level 1) to SIST (level 2)
 #   real-validation.png  the real map's validation errors and warnings
+#   generate-grid.png    the bundled campus's floor 1 as an occupancy grid (osmag rasterize)
+#   generate-campus.png  that grid segmented back into an osmAG floor (osmag generate)
+#   generate-depot.png   Nav2's depot map segmented (when ../shared/data/grids is there)
 # Usage: tools/pictures.sh   (after building; OSMAG=path/to/osmag and OSMAG_REAL_DATA=folder
 # of the real maps override the defaults build/bin/osmag and ../shared/data/real)
 set -euo pipefail
@@ -13,10 +16,20 @@ out=docs/pictures
 mkdir -p "$out"
 set -x
 "$osmag" render data/campus.osm --from 2,2,1 --to 58,10,2 --width 1600 -O -o "$out/campus-route.png"
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+"$osmag" rasterize data/campus.osm --level 1 -o "$scratch/floor.yaml"
+python3 tools/pgm_to_png.py "$scratch/floor.pgm" "$out/generate-grid.png"
+"$osmag" generate "$scratch/floor.yaml" --origin 31.178,121.59 -o "$scratch/floor.osm"
+"$osmag" render "$scratch/floor.osm" --width 1600 -O -o "$out/generate-campus.png"
+depot=${OSMAG_GRID_DATA:-../shared/data/grids}/depot.yaml
+if [ -f "$depot" ]; then
+  "$osmag" generate "$depot" --origin 31.178,121.59 -o "$scratch/depot.osm"
+  "$osmag" render "$scratch/depot.osm" --width 1600 -O -o "$out/generate-depot.png"
+fi
 if [ -f "$real" ]; then
   # Query 1 of ShanghaiTech_merge_2.queries.csv (the paper's kind of route), planned, then drawn.
-  route=$(mktemp --suffix=.json)
-  trap 'rm -f "$route"' EXIT
+  route="$scratch/route.json"
   "$osmag" plan "$real" --from-latlon 31.17860395941,121.59029510275,1 \
     --to-latlon 31.17948951096,121.59117248704,2 --json -O -o "$route"
   "$osmag" render "$real" --route "$route" --width 1600 -O -o "$out/real-route.png"
