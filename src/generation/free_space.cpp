@@ -218,14 +218,16 @@ CornerRing follow_ring(GridCorner start, std::vector<std::uint8_t>& out, std::si
 
 }  // namespace
 
-std::int64_t signed_area_cells(const CornerRing& ring) noexcept {
+std::int64_t twice_signed_area(const CornerRing& ring) noexcept {
     std::int64_t twice = 0;
     for (std::size_t k = 0; k < ring.size(); ++k) {
         const GridCorner a = ring[k], b = ring[(k + 1) % ring.size()];
         twice += std::int64_t{a.i} * b.j - std::int64_t{b.i} * a.j;
     }
-    return twice / 2;
+    return twice;
 }
+
+std::int64_t signed_area_cells(const CornerRing& ring) noexcept { return twice_signed_area(ring) / 2; }
 
 FreeSpace trace_free_space(const OccupancyGrid& grid, const FreeSpaceOptions& options) {
     const std::uint64_t cells = std::uint64_t(grid.width()) * std::uint64_t(grid.height());

@@ -25,15 +25,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Polygon = CGAL::Polygon_2<Kernel>;
 
-std::int64_t twice_area(const CornerRing& ring) {
-    std::int64_t twice = 0;
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-        const auto a = ring[k], b = ring[(k + 1) % ring.size()];
-        twice += std::int64_t{a.i} * b.j - std::int64_t{b.i} * a.j;
-    }
-    return twice;
-}
-
 Polygon polygon(const CornerRing& ring) {
     Polygon p;
     for (const auto c : ring) p.push_back({double(c.i), double(c.j)});
@@ -63,7 +54,7 @@ void check_segmentation(const SimplifiedFreeSpace& space, const Segmentation& se
         const Polygon p = polygon(face.ring);
         REQUIRE(p.is_simple());
         CHECK(p.orientation() == CGAL::COUNTERCLOCKWISE);
-        CHECK(face.twice_area == twice_area(face.ring));
+        CHECK(face.twice_area == twice_signed_area(face.ring));
         CHECK(face.aspect >= 1.0);
         REQUIRE(face.region < space.regions.size());
         region_twice[face.region] += face.twice_area;
@@ -72,8 +63,8 @@ void check_segmentation(const SimplifiedFreeSpace& space, const Segmentation& se
     std::int64_t all = 0, expected_all = 0;
     constexpr std::int64_t scale2 = std::int64_t{subpixel} * subpixel;
     for (std::size_t r = 0; r < space.regions.size(); ++r) {
-        std::int64_t expected = twice_area(space.regions[r].outer) * scale2;
-        for (const auto& hole : space.regions[r].holes) expected += twice_area(hole) * scale2;  // holes are clockwise
+        std::int64_t expected = twice_signed_area(space.regions[r].outer) * scale2;
+        for (const auto& hole : space.regions[r].holes) expected += twice_signed_area(hole) * scale2;  // holes are clockwise
         CHECK(region_twice[r] <= expected);
         all += region_twice[r];
         expected_all += expected;

@@ -34,16 +34,6 @@ GridLimits fuzz_limits() {
 void check_segmentation(const OccupancyGrid& grid, const SimplifiedFreeSpace& simple,
                         const std::vector<DoorwayCut>& cuts, std::size_t noise);
 
-// Twice the signed area (simplified rings are not rectilinear: halves occur).
-std::int64_t twice_area(const CornerRing& ring) {
-    std::int64_t twice = 0;
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-        const auto a = ring[k], b = ring[(k + 1) % ring.size()];
-        twice += std::int64_t{a.i} * b.j - std::int64_t{b.i} * a.j;
-    }
-    return twice;
-}
-
 void check_round_trip(const OccupancyGrid& grid) {
     const auto files = encode_map_server(grid, "fuzz.pgm");
     const auto back = decode_grid_image(files.pgm, "fuzz.pgm", image_metadata(grid.resolution()), fuzz_limits());
@@ -81,8 +71,8 @@ void check_free_space(const OccupancyGrid& grid, std::size_t noise) {
     OSMAG_FUZZ_CHECK(simple.regions.size() == space.regions.size());
     OSMAG_FUZZ_CHECK(simple.report.corners_after <= simple.report.corners_before);
     for (const auto& region : simple.regions) {
-        OSMAG_FUZZ_CHECK(region.outer.size() >= 3 && twice_area(region.outer) > 0);
-        for (const auto& hole : region.holes) OSMAG_FUZZ_CHECK(hole.size() >= 3 && twice_area(hole) < 0);
+        OSMAG_FUZZ_CHECK(region.outer.size() >= 3 && twice_signed_area(region.outer) > 0);
+        for (const auto& hole : region.holes) OSMAG_FUZZ_CHECK(hole.size() >= 3 && twice_signed_area(hole) < 0);
     }
     DoorwayOptions doorways;
     doorways.max_width_cells = 1.0 + static_cast<double>(noise);
@@ -113,8 +103,8 @@ void check_segmentation(const OccupancyGrid& grid, const SimplifiedFreeSpace& si
     constexpr std::int64_t scale2 = std::int64_t{subpixel} * subpixel;
     std::int64_t all = 0, expected_all = 0;
     for (std::size_t r = 0; r < simple.regions.size(); ++r) {
-        std::int64_t expected = twice_area(simple.regions[r].outer) * scale2;
-        for (const auto& hole : simple.regions[r].holes) expected += twice_area(hole) * scale2;
+        std::int64_t expected = twice_signed_area(simple.regions[r].outer) * scale2;
+        for (const auto& hole : simple.regions[r].holes) expected += twice_signed_area(hole) * scale2;
         OSMAG_FUZZ_CHECK(twice[r] <= expected);
         all += twice[r];
         expected_all += expected;

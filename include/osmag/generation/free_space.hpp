@@ -35,6 +35,10 @@ using CornerRing = std::vector<GridCorner>;
 /// ring on integer corners encloses a whole number of cells).
 std::int64_t signed_area_cells(const CornerRing& ring) noexcept;
 
+/// Twice the signed area (shoelace), exact for any ring on integer points: a simplified
+/// or segmented ring may enclose half cells.
+std::int64_t twice_signed_area(const CornerRing& ring) noexcept;
+
 struct FreeRegion {
     CornerRing outer;                ///< counter-clockwise, free space on its left
     std::vector<CornerRing> holes;   ///< clockwise (free space on their left), by start corner
