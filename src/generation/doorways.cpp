@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "region_boundary.hpp"
+#include "wall_cuts.hpp"
 
 namespace osmag::generation {
 namespace {
@@ -158,8 +159,18 @@ std::vector<DoorwayCut> doorway_cuts(const SimplifiedFreeSpace& space, const Doo
             if (!closes_enough(boundary, corners[x], q, options.min_side_cells)) continue;
             mutual.push_back({x, std::size_t(partner[x]), distance2(corners[x].at, q.at)});
         }
-        for (const Cut& cut : one_per_opening(boundary, corners, std::move(mutual)))
-            out.push_back({r, corners[cut.a].at, corners[cut.b].at, std::sqrt(double(cut.length2))});
+        std::vector<DoorwayCut> region_cuts;
+        for (const Cut& cut : one_per_opening(boundary, corners, std::move(mutual))) {
+            DoorwayCut c;
+            c.region = r;
+            c.a = corners[cut.a].at;
+            c.b = corners[cut.b].at;
+            c.width_cells = std::sqrt(double(cut.length2));
+            region_cuts.push_back(c);
+        }
+        const auto walls = detail::corner_wall_cuts(r, boundary, region_cuts, options);
+        region_cuts.insert(region_cuts.end(), walls.begin(), walls.end());
+        out.insert(out.end(), region_cuts.begin(), region_cuts.end());
     }
     return out;
 }

@@ -53,16 +53,22 @@ public:
             for (const GridCorner c : *rings_[r]) ring_of_.emplace(key(c), r);
     }
 
-    /// Adds a doorway cut (in pixel corners); a cut at a corner that already ends one is
+    /// Adds a doorway cut (in pixel corners); a cut at a point that already ends one is
     /// left out.
-    void add_doorway(GridCorner pixel_a, GridCorner pixel_b) {
-        const GridCorner a = scaled(pixel_a), b = scaled(pixel_b);
-        const auto ra = ring_of_.find(key(a)), rb = ring_of_.find(key(b));
-        if (ra == ring_of_.end() || rb == ring_of_.end())
-            throw std::logic_error("segment_free_space: a doorway cut does not end at corners of its region");
+    void add_doorway(const DoorwayCut& doorway) {
+        const GridCorner a = scaled(doorway.a), b = scaled(doorway.b);
+        const auto ra = ring_of_.find(key(a));
+        const auto rb = doorway.b_inside_edge ? ring_of_.end() : ring_of_.find(key(b));
+        if (ra == ring_of_.end() || (!doorway.b_inside_edge && rb == ring_of_.end()) ||
+            (doorway.b_inside_edge && (doorway.b_ring >= rings_.size() || doorway.b_edge >= rings_[doorway.b_ring]->size())))
+            throw std::logic_error("segment_free_space: a doorway cut does not end on its region's boundary");
         for (const RegionCut& cut : cuts_)
             if (cut.a == a || cut.a == b || cut.b == a || cut.b == b) return;
-        cuts_.push_back({a, b, ra->second, rb->second, std::nullopt, CutKind::doorway});
+        if (doorway.b_inside_edge)
+            cuts_.push_back({a, b, ra->second, doorway.b_ring, detail::EdgeRef{doorway.b_ring, doorway.b_edge},
+                             CutKind::doorway});
+        else
+            cuts_.push_back({a, b, ra->second, rb->second, std::nullopt, CutKind::doorway});
     }
 
     TracedFaces split(SegmentReport& report) {
@@ -178,7 +184,7 @@ Segmentation segment_free_space(const SimplifiedFreeSpace& space, const std::vec
     for (std::size_t r = 0; r < space.regions.size(); ++r) {
         RegionSplitter splitter(space.regions[r], options);
         for (const DoorwayCut& cut : cuts)
-            if (cut.region == r) splitter.add_doorway(cut.a, cut.b);
+            if (cut.region == r) splitter.add_doorway(cut);
         const TracedFaces traced = splitter.split(out.report);
         append_region(r, splitter, traced, options, out);
     }

@@ -59,7 +59,23 @@ void check_cuts(const SimplifiedFreeSpace& space, const std::vector<DoorwayCut>&
         CHECK(cut.width_cells <= max_width);
         CHECK(cut.width_cells == Approx(std::hypot(cut.a.i - cut.b.i, cut.a.j - cut.b.j)));
         CHECK(reflex_corner_of(region, cut.a));
-        CHECK(reflex_corner_of(region, cut.b));
+        std::vector<const CornerRing*> all{&region.outer};
+        for (const auto& hole : region.holes) all.push_back(&hole);
+        if (cut.b_inside_edge) {
+            // A corner–wall cut: b strictly inside that edge, the cut square to it within
+            // half a cell of the foot.
+            REQUIRE(cut.b_ring < all.size());
+            const auto& ring = *all[cut.b_ring];
+            REQUIRE(cut.b_edge < ring.size());
+            const Segment wall(point(ring[cut.b_edge]), point(ring[(cut.b_edge + 1) % ring.size()]));
+            CHECK(wall.has_on(point(cut.b)));
+            CHECK(point(cut.b) != wall.source());
+            CHECK(point(cut.b) != wall.target());
+            const auto foot = wall.supporting_line().projection(point(cut.a));
+            CHECK(CGAL::to_double(CGAL::squared_distance(foot, point(cut.b))) <= 0.25);
+        } else {
+            CHECK(reflex_corner_of(region, cut.b));
+        }
         const Segment s(point(cut.a), point(cut.b));
         std::vector<const CornerRing*> rings{&region.outer};
         for (const auto& hole : region.holes) rings.push_back(&hole);
@@ -70,7 +86,7 @@ void check_cuts(const SimplifiedFreeSpace& space, const std::vector<DoorwayCut>&
                 if (!meet) continue;
                 const Point* at = boost::get<Point>(&*meet);
                 REQUIRE(at != nullptr);  // never along a wall
-                CHECK((*at == s.source() || *at == s.target()));
+                CHECK((*at == s.source() || *at == s.target()));  // b of a corner–wall cut too
             }
         }
         const Point middle = CGAL::midpoint(s.source(), s.target());
@@ -176,12 +192,36 @@ TEST_CASE("a room without reflex corners has no cut; a pillar near a wall has on
     check_cuts(pair, cuts, 2.5);
 }
 
+TEST_CASE("a door beside a wall: a cut from the wall's end square to the wall opposite", "[generation][doorways]") {
+    // The wall between the rooms (columns 6-7) ends 3 cells above the south wall: no second
+    // reflex corner marks the opening, but the medial axis narrows to 3 cells there.
+    const auto space = exact_rings(grid_from({"##############", "#.....##.....#", "#.....##.....#", "#.....##.....#",
+                                              "#............#", "#............#", "#............#", "##############"}));
+    DoorwayOptions options;
+    options.max_width_cells = 3.5;
+    const auto cuts = doorway_cuts(space, options);
+    REQUIRE(cuts.size() == 1);  // the wall's other face gives the twin, dropped
+    CHECK(cuts[0].b_inside_edge);
+    CHECK(cuts[0].width_cells == 3.0);
+    CHECK(text(cuts[0]) == "(8,4)-(8,1)");
+    check_cuts(space, cuts, 3.5);
+    options.max_width_cells = 2.9;  // narrower than the opening
+    CHECK(doorway_cuts(space, options).empty());
+    // A long narrow room is no doorway: its walls run parallel to each other for more than
+    // its width, so the clearance does not grow beyond the corner.
+    const auto strip = exact_rings(grid_from({"############", "#......#####", "#..........#", "#..........#",
+                                              "############"}));
+    options.max_width_cells = 3.0;
+    CHECK(doorway_cuts(strip).size() == doorway_cuts(strip, options).size());
+    CHECK(doorway_cuts(strip, options).empty());
+}
+
 TEST_CASE("Nav2's maps: cuts up to 1.2 m between reflex corners, closing off at least 1 m²", "[generation][doorways][real]") {
     struct Expected {
         const char* file;
         std::size_t cuts;
     };
-    for (const Expected expected : {Expected{"depot.yaml", 18}, Expected{"warehouse.yaml", 16},
+    for (const Expected expected : {Expected{"depot.yaml", 25}, Expected{"warehouse.yaml", 29},
                                     Expected{"tb3_sandbox.yaml", 14}}) {
         GRID_OR_SKIP(yaml, expected.file);
         INFO(expected.file);

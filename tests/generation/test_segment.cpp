@@ -185,7 +185,7 @@ TEST_CASE("Nav2's maps: simple faces that tile the free space", "[generation][se
         const char* file;
         std::size_t faces, cuts, openings, merged, small_dropped, small_kept;
     };
-    for (const Expected e : {Expected{"depot.yaml", 17, 17, 29, 2, 14, 12}, Expected{"warehouse.yaml", 9, 16, 33, 1, 16, 0},
+    for (const Expected e : {Expected{"depot.yaml", 17, 17, 26, 6, 14, 12}, Expected{"warehouse.yaml", 8, 14, 29, 10, 17, 0},
                              Expected{"tb3_sandbox.yaml", 4, 12, 0, 2, 0, 0}}) {
         const char* file = e.file;
         GRID_OR_SKIP(yaml, file);

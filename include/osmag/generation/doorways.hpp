@@ -40,9 +40,14 @@ struct DoorwayOptions {
 
 struct DoorwayCut {
     std::size_t region = 0;  ///< index into SimplifiedFreeSpace::regions
-    GridCorner a;            ///< the end that comes first in ring order
-    GridCorner b;
+    GridCorner a;            ///< a reflex corner; of two corners, the one first in ring order
+    GridCorner b;            ///< a reflex corner, or (b_inside_edge) a point inside a wall edge
     double width_cells = 0.0;
+    /// A corner–wall cut: b lies inside edge b_edge of ring b_ring of the region (0 the
+    /// outer ring, 1 … its holes), not at a corner.
+    bool b_inside_edge = false;
+    std::size_t b_ring = 0;
+    std::size_t b_edge = 0;
 };
 
 /// The cuts of every region, by region, then by first end. O(n log n + n · k) for n
