@@ -12,7 +12,10 @@
 // of one ring closes off the free space between it and the ring's chain on either side: it
 // is kept only when each such side has at least min_side_cells (a notch in a wall is not a
 // doorway); a cut between two rings (an obstacle and a wall, two obstacles) closes nothing
-// off and always stays. Every test is exact on the integer corners.
+// off and always stays. Then corner–wall cuts (src/generation/wall_cuts.hpp): from a
+// reflex corner no cut uses to the foot of its perpendicular on the wall opposite, where
+// the medial axis has a clearance minimum that no second reflex corner marks (a door
+// beside a room's corner). Every test is exact on the integer corners.
 #pragma once
 
 #include <cstddef>
@@ -50,8 +53,10 @@ struct DoorwayCut {
     std::size_t b_edge = 0;
 };
 
-/// The cuts of every region, by region, then by first end. O(n log n + n · k) for n
-/// corners and k reflex corners within max_width_cells of one another.
+/// The cuts of every region, by region; in a region the corner–corner cuts by first end,
+/// then the corner–wall cuts by length. O(n log n + n · k + r · e) for n corners, k
+/// reflex corners within max_width_cells of one another, r reflex corners and e edges
+/// within reach of one.
 std::vector<DoorwayCut> doorway_cuts(const SimplifiedFreeSpace& space, const DoorwayOptions& options = {});
 
 }  // namespace osmag::generation
