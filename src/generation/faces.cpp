@@ -66,8 +66,10 @@ private:
         for (std::size_t r = 0; r < rings.size(); ++r) {
             const CornerRing& ring = *rings[r];
             std::vector<std::vector<GridCorner>> inside(ring.size());
-            for (const RegionCut& cut : cuts)
+            for (const RegionCut& cut : cuts) {
                 if (cut.b_on && cut.b_on->ring == r) inside[cut.b_on->k].push_back(cut.b);
+                if (cut.a_on && cut.a_on->ring == r) inside[cut.a_on->k].push_back(cut.a);
+            }
             const std::size_t first = vertices_.size();
             for (std::size_t k = 0; k < ring.size(); ++k) {
                 add_vertex(ring[k]);

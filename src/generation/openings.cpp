@@ -24,6 +24,7 @@ struct Candidate {
     std::size_t ring_b;
     std::optional<EdgeRef> b_on;
     std::size_t b_index = 0;  // b is corner b_index of ring_b, or inside its edge b_index (b_on)
+    std::optional<EdgeRef> a_on;  // a inside this edge of ring_a (a last resort), not at corner `corner`
 };
 
 // The lattice points of edge (ring, k) nearest the foot of the perpendicular from p, and
@@ -71,7 +72,10 @@ public:
                 add(*c);
                 ++added;
             } else if (!drop_doorway_at(state.component, leaf)) {
-                throw std::logic_error("segment_free_space: no free segment joins an obstacle to the rest of its region");
+                const auto last = from_edge_middles(state.component, leaf);
+                if (!last) throw std::logic_error("segment_free_space: no free segment joins an obstacle to the rest of its region");
+                add(*last);
+                ++added;
             }
         }
     }
@@ -126,15 +130,56 @@ private:
         return fallback;
     }
 
+    // The last resort: the shortest free opening from the middle of one of the leaf's edges
+    // (the lattice point nearest it) to the nearest free point of another ring.
+    std::optional<Candidate> from_edge_middles(const std::vector<std::size_t>& component, std::size_t leaf) const {
+        std::vector<Candidate> candidates;
+        std::vector<std::pair<GridCorner, bool>> targets;
+        const auto& rings = boundary_.rings();
+        for (std::size_t r = 0; r < rings.size(); ++r) {
+            if (component[r] != leaf) continue;
+            for (std::size_t k = 0; k < rings[r]->size(); ++k) {
+                const GridCorner u = boundary_.at(r, k), v = boundary_.at(r, k + 1);
+                const Int dx = Int{v.i} - u.i, dy = Int{v.j} - u.j;
+                const Int steps = std::gcd(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+                if (steps < 2) continue;
+                const GridCorner a{static_cast<int>(u.i + dx / steps * (steps / 2)),
+                                   static_cast<int>(u.j + dy / steps * (steps / 2))};
+                if (used_.count(key(a))) continue;
+                for (std::size_t s = 0; s < rings.size(); ++s) {
+                    if (component[s] == leaf) continue;
+                    for (std::size_t m = 0; m < rings[s]->size(); ++m) {
+                        edge_targets(boundary_, s, m, a, targets);
+                        for (const auto& [b, inside_edge] : targets)
+                            candidates.push_back({distance2(a, b), r, k, a, b, s,
+                                                  inside_edge ? std::optional<EdgeRef>(EdgeRef{s, m}) : std::nullopt, m,
+                                                  EdgeRef{r, k}});
+                    }
+                }
+            }
+        }
+        std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+            return std::tie(x.length2, x.ring_a, x.corner, x.b.i, x.b.j) <
+                   std::tie(y.length2, y.ring_a, y.corner, y.b.i, y.b.j);
+        });
+        for (const Candidate& c : candidates)
+            if (!used_.count(key(c.b)) && free(c)) return c;
+        return std::nullopt;
+    }
+
     // The candidate lies in the free space: first the cheap tests at its two ends.
     bool free(const Candidate& c) const {
-        if (!boundary_.opens_into_free(c.ring_a, c.corner, c.b)) return false;
+        if (c.a_on) {
+            if (orient(boundary_.at(c.ring_a, c.a_on->k), boundary_.at(c.ring_a, c.a_on->k + 1), c.b) <= 0) return false;
+        } else if (!boundary_.opens_into_free(c.ring_a, c.corner, c.b)) {
+            return false;
+        }
         if (c.b_on) {
             if (orient(boundary_.at(c.ring_b, c.b_index), boundary_.at(c.ring_b, c.b_index + 1), c.a) <= 0) return false;
         } else if (!boundary_.opens_into_free(c.ring_b, c.b_index, c.a)) {
             return false;
         }
-        return boundary_.free_segment(c.a, c.b, c.b_on);
+        return boundary_.free_segment(c.a, c.b, c.b_on, c.a_on);
     }
 
     // Candidate c leaves a corner next to the bridge's end on the leaf and reaches the
@@ -275,12 +320,12 @@ private:
             edge_targets(boundary_, edge.ring, edge.k, a, targets);
             for (const auto& [b, inside_edge] : targets)
                 out.push_back({distance2(a, b), r, k, a, b, edge.ring,
-                               inside_edge ? std::optional<EdgeRef>(edge) : std::nullopt, edge.k});
+                               inside_edge ? std::optional<EdgeRef>(edge) : std::nullopt, edge.k, std::nullopt});
         }
     }
 
     void add(const Candidate& c) {
-        cuts_.push_back({c.a, c.b, c.ring_a, c.ring_b, c.b_on, CutKind::opening});
+        cuts_.push_back({c.a, c.b, c.ring_a, c.ring_b, c.b_on, CutKind::opening, c.a_on});
         used_.insert(key(c.a));
         used_.insert(key(c.b));
         boundary_.add_blocking_segment(c.a, c.b);

@@ -87,8 +87,10 @@ std::vector<EdgeRef> RegionBoundary::edges_near(GridCorner p, Int radius) const 
     return out;
 }
 
-bool RegionBoundary::free_segment(GridCorner p, GridCorner q, std::optional<EdgeRef> q_on) const {
+bool RegionBoundary::free_segment(GridCorner p, GridCorner q, std::optional<EdgeRef> q_on,
+                                  std::optional<EdgeRef> p_on) const {
     if (q_on && orient(at(q_on->ring, q_on->k), at(q_on->ring, q_on->k + 1), p) == 0) return false;
+    if (p_on && orient(at(p_on->ring, p_on->k), at(p_on->ring, p_on->k + 1), q) == 0) return false;
     const int i0 = floor_div(std::min(p.i, q.i)), i1 = floor_div(std::max(p.i, q.i));
     const int j0 = floor_div(std::min(p.j, q.j)), j1 = floor_div(std::max(p.j, q.j));
     for (int bi = i0; bi <= i1; ++bi)
@@ -100,7 +102,7 @@ bool RegionBoundary::free_segment(GridCorner p, GridCorner q, std::optional<Edge
                     if (added_[k].active && blocks(p, q, added_[k].a, added_[k].b)) return false;
                     continue;
                 }
-                if (q_on && q_on->ring == ring && q_on->k == k) continue;
+                if ((q_on && q_on->ring == ring && q_on->k == k) || (p_on && p_on->ring == ring && p_on->k == k)) continue;
                 if (blocks(p, q, at(ring, k), at(ring, k + 1))) return false;
             }
         }

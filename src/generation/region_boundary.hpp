@@ -46,7 +46,9 @@ public:
     /// The open segment pq lies in the free space and meets neither the boundary nor an
     /// added segment other than at p and q. With `q_on`, q lies inside that ring edge (not
     /// at a corner): that edge is not tested, and pq must not run along it.
-    bool free_segment(GridCorner p, GridCorner q, std::optional<EdgeRef> q_on = std::nullopt) const;
+    /// The same for `p_on` and p.
+    bool free_segment(GridCorner p, GridCorner q, std::optional<EdgeRef> q_on = std::nullopt,
+                      std::optional<EdgeRef> p_on = std::nullopt) const;
 
     /// A segment (a chosen cut) that later free_segment tests must not meet other than at
     /// shared ends.

@@ -16,12 +16,13 @@
 namespace osmag::generation::detail {
 
 struct RegionCut {
-    GridCorner a;  ///< a corner of ring_a
+    GridCorner a;  ///< a corner of ring_a, or a lattice point inside its edge a_on
     GridCorner b;  ///< a corner of ring_b, or a lattice point inside the ring edge b_on
     std::size_t ring_a = 0;
     std::size_t ring_b = 0;
     std::optional<EdgeRef> b_on;
     CutKind kind = CutKind::doorway;
+    std::optional<EdgeRef> a_on;
 };
 
 struct RingGraphState {
@@ -45,9 +46,10 @@ struct OpeningsAdded {
 /// lattice point) of another ring, preferring one that points away from the leaf's bridge.
 /// Each is added to `boundary` as a blocking segment. When no free segment leaves the
 /// leaf (its free corners all lie in pockets its doorway cuts close off), a doorway cut
-/// touching it is dropped (one within one ring first) and the search repeats. Throws
-/// std::logic_error when none is left to drop (the rings violate the preconditions of
-/// segment_free_space).
+/// touching it is dropped (one within one ring first) and the search repeats; when none
+/// is left, the opening may leave from the middle of one of the leaf's edges (every edge
+/// has lattice points inside: the sub-pixel scale). Throws std::logic_error when even that
+/// finds no free segment (the rings violate the preconditions of segment_free_space).
 /// `start_radius`: the half-side of the first square searched; `min_pair_side`: the
 /// shortest side of an obstacle that two openings may leave from (see openings.cpp).
 OpeningsAdded add_openings(RegionBoundary& boundary, std::vector<RegionCut>& cuts, Int start_radius,

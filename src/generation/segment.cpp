@@ -66,9 +66,9 @@ public:
             if (cut.a == a || cut.a == b || cut.b == a || cut.b == b) return;
         if (doorway.b_inside_edge)
             cuts_.push_back({a, b, ra->second, doorway.b_ring, detail::EdgeRef{doorway.b_ring, doorway.b_edge},
-                             CutKind::doorway});
+                             CutKind::doorway, std::nullopt});
         else
-            cuts_.push_back({a, b, ra->second, rb->second, std::nullopt, CutKind::doorway});
+            cuts_.push_back({a, b, ra->second, rb->second, std::nullopt, CutKind::doorway, std::nullopt});
     }
 
     TracedFaces split(SegmentReport& report) {
