@@ -37,6 +37,7 @@ pkg_check_modules(OSMAG_RENDER_DEPS REQUIRED IMPORTED_TARGET librsvg-2.0 cairo l
 # The generation module reads map_server YAML and PGM / PNG occupancy grids.
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 # One source for the version: project(VERSION) → include/osmag/version.hpp in the build
 # tree (installed with the headers; target osmag::version, part of osmag::osmag),
@@ -60,8 +61,8 @@ endif()
 # One static library per module (include/osmag/<module> mirrored in src/<module>), each
 # linking only the modules to its left: core → io (no CGAL) → model → geojson → render;
 # model → geometry → {validation (which writes GeoJSON too), passages, costs, generation};
-# costs → planning. osmag::osmag is all of them.
-set(OSMAG_MODULES core io model geojson render geometry validation passages costs planning generation)
+# costs → planning; model → merge (Eigen). osmag::osmag is all of them.
+set(OSMAG_MODULES core io model geojson render geometry validation passages costs planning generation merge)
 set(OSMAG_DEPS_core)
 set(OSMAG_DEPS_io osmag_core)
 set(OSMAG_DEPS_model osmag_io)
@@ -72,6 +73,7 @@ set(OSMAG_DEPS_passages osmag_geometry)
 set(OSMAG_DEPS_costs osmag_geometry)
 set(OSMAG_DEPS_planning osmag_costs)
 set(OSMAG_DEPS_generation osmag_geometry)
+set(OSMAG_DEPS_merge osmag_model)
 set(OSMAG_DEPS_render osmag_geojson)
 set(OSMAG_MODULE_TARGETS)
 foreach(module IN LISTS OSMAG_MODULES)
@@ -105,6 +107,10 @@ if(TARGET osmag_render)
 endif()
 if(TARGET osmag_generation)
   target_link_libraries(osmag_generation PRIVATE yaml-cpp PNG::PNG)
+endif()
+# The merge module fits transforms with Eigen (header-only: nothing to link or export).
+if(TARGET osmag_merge)
+  target_link_libraries(osmag_merge PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 endif()
 
 add_library(osmag INTERFACE)

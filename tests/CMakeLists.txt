@@ -26,6 +26,8 @@ set(OSMAG_TEST_EXTRA_cli osmag osmag_mapgen)
 # The generation tests validate and plan on the maps they generate (test-only) and
 # rasterise generated campuses.
 set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_planning osmag_mapgen)
+# The alignment tests move the generated campus and bring it back.
+set(OSMAG_TEST_EXTRA_merge osmag_mapgen)
 set(OSMAG_TEST_SOURCES_cli
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/building_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/planning_support.cpp)
@@ -34,7 +36,7 @@ set(OSMAG_TEST_SOURCES_cli
 # link only that module (and what it depends on), so each module builds and tests on its
 # own; every test that runs build/bin/osmag is in tests/cli. A test case that skips (its
 # real map or tool is absent, support.hpp) exits with 77: ctest reports it as skipped.
-foreach(module core io model geojson render geometry validation passages costs planning generation cli)
+foreach(module core io model geojson render geometry validation passages costs planning generation merge cli)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT test_sources)
     continue()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness for a while:   tools/fuzz.sh TARGET SECONDS [libFuzzer args…]
-#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid
-# tools/fuzz.sh --prepare builds all five and the seeds (then OSMAG_FUZZ_PREPARED=1 runs).
+#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs
+# tools/fuzz.sh --prepare builds all six and the seeds (then OSMAG_FUZZ_PREPARED=1 runs).
 # Builds the harnesses with clang (-fsanitize=fuzzer,address,undefined) into build-fuzz/
 # when needed, makes a seed corpus from the real maps (../shared/data/real, if present),
 # data/*.osm, tests/fixtures/**/*.osm and two small generated maps in build-fuzz/seeds/
@@ -16,7 +16,7 @@
 # Reproduce a finding: build-fuzz/bin/TARGET FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid)
+targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs)
 if [ "${1:-}" = "--prepare" ]; then
   target=--prepare
 elif (($# >= 2)); then
@@ -24,7 +24,7 @@ elif (($# >= 2)); then
   seconds=$2
   shift 2
   case "$target" in
-    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid) ;;
+    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs) ;;
     *) echo "fuzz.sh: unknown target '$target' (${targets[*]})" >&2; exit 2 ;;
   esac
 else
@@ -44,6 +44,8 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
     -DOSMAG_SANITIZE=ON -DOSMAG_BUILD_FUZZERS=ON -DOSMAG_BUILD_TESTS=OFF \
     -DOSMAG_BUILD_BENCHMARKS=OFF >/dev/null
+else
+  cmake "$build_dir" >/dev/null  # pick up harnesses added since it was configured
 fi
 # The build's progress goes to stderr (a fuzz build takes minutes: no long silence).
 if [ "$target" = --prepare ]; then
@@ -87,6 +89,16 @@ done
 "$build_dir/bin/osmag-generate" grid --buildings 1 --floors 2 --rooms 1 -o "$seeds/generated_grid_1_2_1.osm" >/dev/null 2>&1
 "$build_dir/bin/osmag-generate" grid --buildings 2 --floors 1 --rooms 2 -o "$seeds/generated_grid_2_1_2.osm" >/dev/null 2>&1
 grid_seeds
+pairs_seeds
+}
+
+# fuzz_pairs' seeds: pairs files of both kinds, with comments, extra columns and a wrong pair.
+pairs_seeds() {
+rm -rf "$seeds-pairs"
+mkdir -p "$seeds-pairs"
+printf 'b_x,b_y,a_x,a_y\n0,0,10,5\n4,0,13.46,7\n0,3,8.5,7.6\n' >"$seeds-pairs/metres.csv"
+printf '# survey\nnote,b_lat,b_lon,a_lat,a_lon\ndoor,31.0001,121.0001,-33.9,151.2\npillar,31.0002,121,-33.9001,151.2001\n' >"$seeds-pairs/latlon.csv"
+printf 'a_y, a_x ,b_y,b_x\n1,2,3,4\n5,6,7,8\n9,10,11,12\n100,0,0,100\n' >"$seeds-pairs/reordered.csv"
 }
 
 # fuzz_grid's seeds: map_server YAML, 48×48 crops of the Nav2 PGMs (P5), and small P2,
@@ -153,13 +165,15 @@ mkdir -p "$corpus" "$findings"
 max_len=(-max_len=131072)
 case "$target" in
   fuzz_validate | fuzz_plan) max_len=(-max_len=65536) ;;
-  fuzz_grid) max_len=(-max_len=16384) ;;
+  fuzz_grid | fuzz_pairs) max_len=(-max_len=16384) ;;
 esac
 target_seeds=$seeds
 [ "$target" = fuzz_grid ] && target_seeds=$seeds-grid
+[ "$target" = fuzz_pairs ] && target_seeds=$seeds-pairs
 set +e
 dict=(-dict=tools/fuzz/osmag.dict)
 [ "$target" = fuzz_grid ] && dict=()
+[ "$target" = fuzz_pairs ] && dict=()
 "$build_dir/bin/$target" "$corpus" "$target_seeds" "${dict[@]}" \
   -max_total_time="$seconds" -timeout="${OSMAG_FUZZ_TIMEOUT:-1}" -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$findings/" "${max_len[@]}" "$@"
