@@ -61,7 +61,7 @@ endif()
 # One static library per module (include/osmag/<module> mirrored in src/<module>), each
 # linking only the modules to its left: core → io (no CGAL) → model → geojson → render;
 # model → geometry → {validation (which writes GeoJSON too), passages, costs, generation};
-# costs → planning; model → merge (Eigen). osmag::osmag is all of them.
+# costs → planning; geometry → merge (Eigen). osmag::osmag is all of them.
 set(OSMAG_MODULES core io model geojson render geometry validation passages costs planning generation merge)
 set(OSMAG_DEPS_core)
 set(OSMAG_DEPS_io osmag_core)
@@ -73,7 +73,7 @@ set(OSMAG_DEPS_passages osmag_geometry)
 set(OSMAG_DEPS_costs osmag_geometry)
 set(OSMAG_DEPS_planning osmag_costs)
 set(OSMAG_DEPS_generation osmag_geometry)
-set(OSMAG_DEPS_merge osmag_model)
+set(OSMAG_DEPS_merge osmag_geometry)
 set(OSMAG_DEPS_render osmag_geojson)
 set(OSMAG_MODULE_TARGETS)
 foreach(module IN LISTS OSMAG_MODULES)

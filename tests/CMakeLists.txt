@@ -26,8 +26,8 @@ set(OSMAG_TEST_EXTRA_cli osmag osmag_mapgen)
 # The generation tests validate and plan on the maps they generate (test-only) and
 # rasterise generated campuses.
 set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_planning osmag_mapgen)
-# The alignment tests move the generated campus and bring it back.
-set(OSMAG_TEST_EXTRA_merge osmag_mapgen)
+# The alignment and linking tests use the generated campus (and plan on it: test-only).
+set(OSMAG_TEST_EXTRA_merge osmag_mapgen osmag_planning)
 set(OSMAG_TEST_SOURCES_cli
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/building_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/planning_support.cpp)
