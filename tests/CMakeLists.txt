@@ -27,7 +27,7 @@ set(OSMAG_TEST_EXTRA_cli osmag osmag_mapgen)
 # rasterise generated campuses.
 set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_planning osmag_mapgen)
 # The alignment and linking tests use the generated campus (and plan on it: test-only).
-set(OSMAG_TEST_EXTRA_merge osmag_mapgen osmag_planning)
+set(OSMAG_TEST_EXTRA_merge osmag_mapgen osmag_planning osmag_validation)
 set(OSMAG_TEST_SOURCES_cli
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/building_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/planning_support.cpp)

@@ -1,0 +1,61 @@
+// Several maps as one document (`osmag merge`, docs/merge.md), first stage: every element
+// of every input kept, ids renumbered only where they collide, references rewritten so
+// that each input's resolved references still name the same areas, osmAG:id and name
+// collisions made unique, one root. Node consolidation (snapping the pieces' shared walls
+// together) is the next stage and not built yet.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "osmag/io/document.hpp"
+#include "osmag/model/area_graph.hpp"
+
+namespace osmag::merge {
+
+struct MergeInput {
+    std::string name;                      ///< for the report (a file name)
+    const io::Document* document = nullptr;
+    const model::AreaGraph* graph = nullptr;  ///< built from `document`
+};
+
+struct MergeReport {
+    /// Elements that two inputs have with the same id and the same content (a node at the
+    /// same position with the same tags, a way with the same nodes and tags, a relation
+    /// with the same members and tags): one element, as when the pieces were cut from one
+    /// map.
+    std::size_t shared_nodes = 0, shared_ways = 0, shared_relations = 0;
+    /// Elements whose id an earlier input uses for other content: given fresh ids.
+    std::size_t renumbered_nodes = 0, renumbered_ways = 0, renumbered_relations = 0;
+    std::size_t references_rewritten = 0;
+    /// One line per value changed: "INPUT: way/ID osmAG:id 'OLD' → 'NEW'", the same for names, and
+    /// "INPUT: node/ID is no longer a root".
+    std::vector<std::string> changes;
+    std::size_t roots_demoted = 0;  ///< root nodes of later inputs, no longer roots
+};
+
+struct MergeResult {
+    io::Document document;
+    MergeReport report;
+};
+
+/// Merges the inputs in order: the first is copied as it is (its layout, comments and
+/// root kept); each later one is added element by element. A later element whose id is
+/// taken: the same content is one element, other content gets a fresh id below every id
+/// of every input (nd refs and relation members follow). A later area or passage whose
+/// `osmAG:id` is taken gets "ID-2" (or -3 …); a later area whose name an earlier area on
+/// one of its levels has gets "NAME (2)" …; each resolved `osmAG:parent`, `osmAG:from`,
+/// `osmAG:to` of a later input is rewritten, in the way it was written (osmAG:id, way id or
+/// name), to its target's new value; unresolved ones stay as written. A later input's root
+/// node that is not shared loses root='true' and name=root. Top-level comments are
+/// appended; a later `bounds` is dropped. O(total elements · log).
+MergeResult merge_documents(const std::vector<MergeInput>& inputs);
+
+/// The piece of `document` on one level, as one person would draw it: the ways whose
+/// `level` contains it or that have none (structures, ordinary OSM ways), the nodes they
+/// use, every tagged node (the root) and every node no way uses, all relations and
+/// comments. Merging the pieces of every level gives the map back. O(elements · log).
+io::Document extract_level(const io::Document& document, double level);
+
+}  // namespace osmag::merge

@@ -1,0 +1,123 @@
+// osmag merge: several maps as one document (ids, references, osmAG:ids, names and the
+// root reconciled; node consolidation is not built yet), with validation findings per
+// code before and after: exit 1 when the merged map has more errors of a code than the
+// inputs together (new warnings, such as two pieces not yet joined, are only listed).
+#include <iostream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "osmag/io/writer.hpp"
+#include "osmag/merge/merge.hpp"
+#include "osmag/model/levels.hpp"
+#include "osmag/validation/validator.hpp"
+
+namespace osmag::cli {
+namespace {
+
+struct MergeCliOptions {
+    std::vector<std::string> inputs, levels;
+    std::string origin, output;
+    bool overwrite = false, json = false;
+};
+
+using Counts = std::map<std::string, std::size_t>;
+
+// Errors and warnings per code; `errors` gets the codes that are errors.
+Counts findings(const model::Map& map, std::set<std::string>& errors) {
+    Counts counts;
+    for (const auto& d : validation::validate(map.graph, map.diagnostics)) {
+        if (d.severity != Severity::error && d.severity != Severity::warning) continue;
+        ++counts[d.code];
+        if (d.severity == Severity::error) errors.insert(d.code);
+    }
+    return counts;
+}
+
+// --level FILE=L: every area of that input without a `level` gets L.
+void apply_levels(const MergeCliOptions& o, std::vector<std::unique_ptr<model::Map>>& maps) {
+    for (const auto& spec : o.levels) {
+        const auto eq = spec.rfind('=');
+        if (eq == std::string::npos || !model::parse_decimal(spec.substr(eq + 1)))
+            throw CLI::ValidationError("--level", "expected FILE=LEVEL (one number), not '" + spec + "'");
+        const std::string file = spec.substr(0, eq), level = spec.substr(eq + 1);
+        bool found = false;
+        for (std::size_t k = 0; k < o.inputs.size(); ++k) {
+            if (o.inputs[k] != file) continue;
+            found = true;
+            io::Document doc = maps[k]->document;
+            for (auto& way : doc.ways)
+                if (const auto* type = way.tag("osmAG:type"); type && *type == "area" && !way.tag("level"))
+                    way.set_tag("level", level);
+            maps[k] = model::Map::from_string(io::write_string(doc), file);
+        }
+        if (!found) throw CLI::ValidationError("--level", "'" + file + "' is not one of the inputs");
+    }
+}
+
+int run(const MergeCliOptions& o) {
+    std::vector<std::unique_ptr<model::Map>> maps;
+    for (const auto& path : o.inputs) maps.push_back(load_map({path, o.origin}));
+    apply_levels(o, maps);
+    std::vector<merge::MergeInput> inputs;
+    Counts before;
+    std::set<std::string> errors;
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+        inputs.push_back({o.inputs[k], &maps[k]->document, &maps[k]->graph});
+        for (const auto& [code, n] : findings(*maps[k], errors)) before[code] += n;
+    }
+    const auto result = merge::merge_documents(inputs);
+    io::write_file(result.document, o.output, io::WriteOptions{o.overwrite});
+    const auto merged = model::Map::from_string(io::write_string(result.document), o.output);
+    const Counts after = findings(*merged, errors);
+    const auto& r = result.report;
+    for (const auto& line : r.changes) std::cerr << "osmag merge: " << line << '\n';
+    std::cerr << "osmag merge: " << o.inputs.size() << " maps → " << result.document.nodes.size() << " nodes, "
+              << result.document.ways.size() << " ways; shared " << r.shared_nodes << " nodes, " << r.shared_ways
+              << " ways; renumbered " << r.renumbered_nodes << " nodes, " << r.renumbered_ways << " ways, "
+              << r.renumbered_relations << " relations; " << r.references_rewritten << " references rewritten; wrote "
+              << o.output << '\n';
+    Counts codes = before;
+    for (const auto& [code, n] : after) codes[code];
+    bool new_errors = false;
+    nlohmann::json table = nlohmann::json::object();
+    for (const auto& [code, unused] : codes) {
+        const std::size_t b = before.count(code) ? before.at(code) : 0, a = after.count(code) ? after.at(code) : 0;
+        table[code] = {{"inputs", b}, {"merged", a}};
+        if (!o.json) std::cout << code << ": inputs " << b << ", merged " << a << '\n';
+        new_errors = new_errors || (a > b && errors.count(code));
+    }
+    if (o.json)
+        std::cout << nlohmann::json{{"nodes", result.document.nodes.size()},
+                                    {"ways", result.document.ways.size()},
+                                    {"shared", {{"nodes", r.shared_nodes}, {"ways", r.shared_ways}, {"relations", r.shared_relations}}},
+                                    {"renumbered",
+                                     {{"nodes", r.renumbered_nodes}, {"ways", r.renumbered_ways}, {"relations", r.renumbered_relations}}},
+                                    {"references_rewritten", r.references_rewritten},
+                                    {"roots_demoted", r.roots_demoted},
+                                    {"changes", r.changes},
+                                    {"findings", table}}
+                         .dump(2)
+                  << '\n';
+    return new_errors ? exit_data_problem : exit_ok;
+}
+
+const Registrar registrar{
+    "merge", "several maps as one: ids, references, osmAG:ids, names and the root reconciled", 90,
+    [](CLI::App& app) -> std::function<int()> {
+        auto o = std::make_shared<MergeCliOptions>();
+        app.add_option("MAPS", o->inputs, "the maps, in order (the first one's root and layout are kept)")
+            ->required()
+            ->expected(2, -1);
+        app.add_option("-o,--output", o->output, "the merged map")->required();
+        app.add_flag("-O,--overwrite", o->overwrite, "replace the output file if it exists");
+        app.add_option("--level", o->levels, "FILE=L: every area of that input without a level gets L");
+        app.add_option("--origin", o->origin, "LAT,LON origin of the local frame for maps without a root node");
+        app.add_flag("--json", o->json, "counts, changes and findings per code as JSON");
+        return [o] { return run(*o); };
+    }};
+
+}  // namespace
+}  // namespace osmag::cli

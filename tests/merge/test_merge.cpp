@@ -1,0 +1,107 @@
+// merge_documents: the real map split by level and merged back is the same map (the same
+// elements, references resolving to the same areas, the same validation findings); the
+// campus merged with a moved copy of itself keeps both, every id, osmAG:id and name
+// collision resolved and every reference still inside its own copy; one root.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+
+#include "generator/map_generator.hpp"
+#include "osmag/io/writer.hpp"
+#include "osmag/merge/align.hpp"
+#include "osmag/merge/merge.hpp"
+#include "osmag/model/levels.hpp"
+#include "osmag/model/map.hpp"
+#include "osmag/validation/validator.hpp"
+#include "support/support.hpp"
+
+using namespace osmag;
+
+namespace {
+
+std::unique_ptr<model::Map> load(const io::Document& document, const std::string& name) {
+    return model::Map::from_string(io::write_string(document), name);
+}
+
+std::map<std::string, std::size_t> findings(const model::Map& map) {
+    std::map<std::string, std::size_t> counts;
+    for (const auto& d : validation::validate(map.graph, map.diagnostics)) ++counts[d.code];
+    return counts;
+}
+
+// Every reference of the graph: (element way id, key) → the target's way id (0 when
+// unresolved).
+std::map<std::pair<io::ElementId, std::string>, io::ElementId> references(const model::AreaGraph& g) {
+    std::map<std::pair<io::ElementId, std::string>, io::ElementId> out;
+    const auto target = [&](const model::Reference& r) { return r.resolved() ? g.area(r.target).way_id : 0; };
+    for (const auto& a : g.areas())
+        if (!a.parent_ref.text.empty()) out[{a.way_id, "parent"}] = target(a.parent_ref);
+    for (const auto& p : g.passages()) out[{p.way_id, "from"}] = target(p.from), out[{p.way_id, "to"}] = target(p.to);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("the real map split by level and merged back is the same map", "[merge][combine][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto original = model::Map::load(path);
+    const auto one = load(merge::extract_level(original->document, 1.0), "level1.osm");
+    const auto two = load(merge::extract_level(original->document, 2.0), "level2.osm");
+    REQUIRE(one->graph.areas().size() < original->graph.areas().size());
+    const auto merged_result = merge::merge_documents({{"level1.osm", &one->document, &one->graph},
+                                                       {"level2.osm", &two->document, &two->graph}});
+    const auto& r = merged_result.report;
+    CHECK(r.renumbered_nodes == 0);
+    CHECK(r.renumbered_ways == 0);
+    CHECK(r.roots_demoted == 0);  // the root is shared
+    CHECK(r.shared_ways > 0);     // the structure areas are in both pieces
+    const auto merged = load(merged_result.document, "merged.osm");
+    CHECK(merged->document.nodes.size() == original->document.nodes.size());
+    CHECK(merged->document.ways.size() == original->document.ways.size());
+    CHECK(merged->graph.areas().size() == original->graph.areas().size());
+    CHECK(merged->graph.passages().size() == original->graph.passages().size());
+    CHECK(references(merged->graph) == references(original->graph));
+    CHECK(findings(*merged) == findings(*original));
+}
+
+TEST_CASE("the campus merged with a moved copy of itself: every collision resolved", "[merge][combine]") {
+    const auto a = load(mapgen::generate_map({}).document, "a.osm");
+    auto moved = a->document;
+    merge::move_document(moved, a->graph.frame(), a->graph.frame(), {0.0, 1.0, 0.0, 200.0});  // 200 m north
+    const auto b = load(moved, "b.osm");
+    const auto result = merge::merge_documents({{"a.osm", &a->document, &a->graph}, {"b.osm", &b->document, &b->graph}});
+    const auto& r = result.report;
+    CHECK(r.renumbered_nodes == a->document.nodes.size());  // every position differs
+    CHECK(r.renumbered_ways == a->document.ways.size());
+    CHECK(r.roots_demoted == 1);
+    CHECK(r.shared_nodes == 0);
+    const auto merged = load(result.document, "merged.osm");
+    CHECK(merged->graph.areas().size() == 2 * a->graph.areas().size());
+    CHECK(merged->graph.passages().size() == 2 * a->graph.passages().size());
+    const auto stats = merged->graph.reference_stats();
+    CHECK(stats.dangling == 0);
+    CHECK(stats.ambiguous == 0);
+    // Each reference stays within its copy: the copy's ways are the renumbered ones.
+    const io::ElementId lowest_original = [&] {
+        io::ElementId low = 0;
+        for (const auto& w : a->document.ways) low = std::min(low, w.id);
+        for (const auto& n : a->document.nodes) low = std::min(low, n.id);
+        return low;
+    }();
+    for (const auto& [element, target] : references(merged->graph)) {
+        REQUIRE(target != 0);
+        CHECK((element.first < lowest_original) == (target < lowest_original));
+    }
+    // One root; the copy's osmAG:ids made unique and reported.
+    std::size_t roots = 0;
+    for (const auto& n : merged->document.nodes)
+        if (n.attribute("root") || (n.tag("name") && *n.tag("name") == "root")) ++roots;
+    CHECK(roots == 1);
+    CHECK(merged->graph.find_areas_by_osmag_id("B1-F1-ELEV").size() == 1);
+    CHECK(merged->graph.find_areas_by_osmag_id("B1-F1-ELEV-2").size() == 1);
+    CHECK(findings(*merged).count("model.duplicate_osmag_id") == 0);
+    CHECK(findings(*merged).count("model.multiple_roots") == 0);
+}

@@ -1,0 +1,48 @@
+// merge benchmarks: the real map's two levels as separate pieces merged back (target
+// <= 100 ms, issue #15), and fitting an alignment to 10,000 pairs robustly.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "bench_support.hpp"
+#include "osmag/io/writer.hpp"
+#include "osmag/merge/align.hpp"
+#include "osmag/merge/merge.hpp"
+#include "osmag/model/map.hpp"
+
+namespace {
+
+/// ShanghaiTech_merge_2.osm cut into its level-1 and level-2 pieces (each read and built
+/// beforehand), merged into one document.
+void BM_MergeRealMapPieces(benchmark::State& state) {
+    const auto map = osmag::bench::load_real_map(state);
+    if (!map) return;
+    const auto one = osmag::model::Map::from_string(
+        osmag::io::write_string(osmag::merge::extract_level(map->document, 1.0)), "level1.osm");
+    const auto two = osmag::model::Map::from_string(
+        osmag::io::write_string(osmag::merge::extract_level(map->document, 2.0)), "level2.osm");
+    const std::vector<osmag::merge::MergeInput> inputs{{"level1.osm", &one->document, &one->graph},
+                                                       {"level2.osm", &two->document, &two->graph}};
+    for (auto _ : state) benchmark::DoNotOptimize(osmag::merge::merge_documents(inputs).document.ways.size());
+    state.counters["ways"] = static_cast<double>(map->document.ways.size());
+}
+BENCHMARK(BM_MergeRealMapPieces)->Unit(benchmark::kMillisecond);
+
+/// 200 pairs (5 % of them wrong by metres), rigid, with --robust: every pair of pairs is
+/// under the 5,000-trial cap only below 101 pairs, so these are 5,000 random trials.
+void BM_AlignRobust200Pairs(benchmark::State& state) {
+    std::vector<osmag::merge::PointPair> pairs;
+    const osmag::merge::Similarity truth{0.3, 1.0, 40.0, -12.0};
+    for (int k = 0; k < 200; ++k) {
+        const osmag::model::LocalPoint b{std::fmod(k * 7.31, 100.0), std::fmod(k * 3.17, 80.0)};
+        auto a = truth.apply(b);
+        if (k % 20 == 0) a.x += 5.0;
+        pairs.push_back({b, a, k + 2});
+    }
+    osmag::merge::AlignOptions options;
+    options.robust = true;
+    for (auto _ : state) benchmark::DoNotOptimize(osmag::merge::estimate_alignment(pairs, options).rms);
+}
+BENCHMARK(BM_AlignRobust200Pairs)->Unit(benchmark::kMillisecond);
+
+}  // namespace
