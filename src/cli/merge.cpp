@@ -1,7 +1,8 @@
 // osmag merge: several maps as one document (ids, references, osmAG:ids, names and the
-// root reconciled; node consolidation is not built yet), with validation findings per
-// code before and after: exit 1 when the merged map has more errors of a code than the
-// inputs together (new warnings, such as two pieces not yet joined, are only listed).
+// root reconciled; nodes within --snap consolidated), with validation findings per
+// code before and after: exit 1 when the merged map has more errors than the inputs
+// together (a seam repaired can move a passage from one error code to another; new
+// warnings, such as two pieces not yet joined, are only listed).
 #include <iostream>
 #include <map>
 #include <set>
@@ -20,6 +21,7 @@ namespace {
 struct MergeCliOptions {
     std::vector<std::string> inputs, levels;
     std::string origin, output;
+    double snap = 0.05;
     bool overwrite = false, json = false;
 };
 
@@ -68,12 +70,16 @@ int run(const MergeCliOptions& o) {
         inputs.push_back({o.inputs[k], &maps[k]->document, &maps[k]->graph});
         for (const auto& [code, n] : findings(*maps[k], errors)) before[code] += n;
     }
-    const auto result = merge::merge_documents(inputs);
+    auto result = merge::merge_documents(inputs);
+    const auto snapped = merge::consolidate_nodes(result, {o.snap});
     io::write_file(result.document, o.output, io::WriteOptions{o.overwrite});
     const auto merged = model::Map::from_string(io::write_string(result.document), o.output);
     const Counts after = findings(*merged, errors);
     const auto& r = result.report;
     for (const auto& line : r.changes) std::cerr << "osmag merge: " << line << '\n';
+    for (const auto& line : snapped.refusals) std::cerr << "osmag merge: snap refused: " << line << '\n';
+    std::cerr << "osmag merge: within " << o.snap << " m: " << snapped.merged << " nodes joined, " << snapped.inserted
+              << " inserted into walls, " << snapped.refused << " snaps refused\n";
     std::cerr << "osmag merge: " << o.inputs.size() << " maps → " << result.document.nodes.size() << " nodes, "
               << result.document.ways.size() << " ways; shared " << r.shared_nodes << " nodes, " << r.shared_ways
               << " ways; renumbered " << r.renumbered_nodes << " nodes, " << r.renumbered_ways << " ways, "
@@ -81,13 +87,13 @@ int run(const MergeCliOptions& o) {
               << o.output << '\n';
     Counts codes = before;
     for (const auto& [code, n] : after) codes[code];
-    bool new_errors = false;
+    std::size_t errors_before = 0, errors_after = 0;
     nlohmann::json table = nlohmann::json::object();
     for (const auto& [code, unused] : codes) {
         const std::size_t b = before.count(code) ? before.at(code) : 0, a = after.count(code) ? after.at(code) : 0;
         table[code] = {{"inputs", b}, {"merged", a}};
         if (!o.json) std::cout << code << ": inputs " << b << ", merged " << a << '\n';
-        new_errors = new_errors || (a > b && errors.count(code));
+        if (errors.count(code)) errors_before += b, errors_after += a;
     }
     if (o.json)
         std::cout << nlohmann::json{{"nodes", result.document.nodes.size()},
@@ -97,11 +103,12 @@ int run(const MergeCliOptions& o) {
                                      {{"nodes", r.renumbered_nodes}, {"ways", r.renumbered_ways}, {"relations", r.renumbered_relations}}},
                                     {"references_rewritten", r.references_rewritten},
                                     {"roots_demoted", r.roots_demoted},
+                                    {"snap", {{"distance_m", o.snap}, {"joined", snapped.merged}, {"inserted", snapped.inserted}, {"refused", snapped.refused}}},
                                     {"changes", r.changes},
                                     {"findings", table}}
                          .dump(2)
                   << '\n';
-    return new_errors ? exit_data_problem : exit_ok;
+    return errors_after > errors_before ? exit_data_problem : exit_ok;
 }
 
 const Registrar registrar{
@@ -114,6 +121,8 @@ const Registrar registrar{
         app.add_option("-o,--output", o->output, "the merged map")->required();
         app.add_flag("-O,--overwrite", o->overwrite, "replace the output file if it exists");
         app.add_option("--level", o->levels, "FILE=L: every area of that input without a level gets L");
+        app.add_option("--snap", o->snap, "metres within which nodes of different inputs become one (default 0.05; 0: none)")
+            ->check(CLI::Range(0.0, 1.0));
         app.add_option("--origin", o->origin, "LAT,LON origin of the local frame for maps without a root node");
         app.add_flag("--json", o->json, "counts, changes and findings per code as JSON");
         return [o] { return run(*o); };

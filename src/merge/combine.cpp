@@ -41,8 +41,13 @@ public:
     MergeResult run() {
         out_.document = *inputs_.front().document;
         out_.document.reindex();
+        out_.node_input.assign(out_.document.nodes.size(), 0);
+        out_.way_input.assign(out_.document.ways.size(), 0);
         note_first_input();
-        for (std::size_t i = 1; i < inputs_.size(); ++i) add_input(inputs_[i]);
+        for (std::size_t i = 1; i < inputs_.size(); ++i) {
+            input_index_ = i;
+            add_input(inputs_[i]);
+        }
         out_.document.reindex();
         return std::move(out_);
     }
@@ -71,6 +76,7 @@ private:
             if (there) copy.id = fresh(), nodes[n.id] = copy.id, ++out_.report.renumbered_nodes;
             demote_root(copy, input);
             doc.add_node(std::move(copy));
+            out_.node_input.push_back(input_index_);
         }
         std::vector<std::size_t> added;  // input way index → added (or npos)
         for (const auto& w : input.document->ways) {
@@ -85,6 +91,7 @@ private:
             if (there) copy.id = fresh(), ways[w.id] = copy.id, ++out_.report.renumbered_ways;
             added.push_back(doc.ways.size());
             doc.add_way(std::move(copy));
+            out_.way_input.push_back(input_index_);
         }
         add_relations(input, nodes, ways, relations);
         rename_and_rewrite(input, ways, added);
@@ -217,6 +224,7 @@ private:
     const std::vector<MergeInput>& inputs_;
     MergeResult out_;
     ElementId next_fresh_ = -1;
+    std::size_t input_index_ = 0;
     std::set<std::string> osmag_ids_, input_ids_, new_ids_;  // earlier inputs', this one's, chosen for it
     std::vector<std::pair<std::string, model::LevelSet>> names_, new_names_;
 };

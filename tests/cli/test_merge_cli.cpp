@@ -27,6 +27,8 @@ TEST_CASE("osmag merge: two campuses in one map", "[merge][combine][cli]") {
     CHECK(j["renumbered"]["nodes"] == 191);
     CHECK(j["renumbered"]["ways"] == 98);
     CHECK(j["roots_demoted"] == 1);
+    CHECK(j["snap"]["joined"] == 0);  // 200 m apart: nothing within 5 cm
+    CHECK(j["snap"]["distance_m"] == 0.05);
     CHECK(j["ways"] == 2 * 98);
     CHECK(result.err.find("osmAG:id 'CAMPUS' → 'CAMPUS-2'") != std::string::npos);
     CHECK(result.err.find("is no longer a root") != std::string::npos);

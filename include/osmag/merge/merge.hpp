@@ -1,8 +1,8 @@
 // Several maps as one document (`osmag merge`, docs/merge.md), first stage: every element
 // of every input kept, ids renumbered only where they collide, references rewritten so
 // that each input's resolved references still name the same areas, osmAG:id and name
-// collisions made unique, one root. Node consolidation (snapping the pieces' shared walls
-// together) is the next stage and not built yet.
+// collisions made unique, one root; then node consolidation (consolidate_nodes), which
+// snaps the pieces' shared walls together.
 #pragma once
 
 #include <cstddef>
@@ -38,6 +38,9 @@ struct MergeReport {
 struct MergeResult {
     io::Document document;
     MergeReport report;
+    /// Per node and per way of `document`: the input it came from (a shared element: the
+    /// first input that has it).
+    std::vector<std::size_t> node_input, way_input;
 };
 
 /// Merges the inputs in order: the first is copied as it is (its layout, comments and
@@ -51,6 +54,29 @@ struct MergeResult {
 /// node that is not shared loses root='true' and name=root. Top-level comments are
 /// appended; a later `bounds` is dropped. O(total elements · log).
 MergeResult merge_documents(const std::vector<MergeInput>& inputs);
+
+struct SnapOptions {
+    double snap_m = 0.05;  ///< nodes of different inputs this close become one; 0: none
+};
+
+struct SnapReport {
+    std::size_t merged = 0;    ///< nodes replaced by an earlier input's node
+    std::size_t inserted = 0;  ///< nodes inserted into another input's wall
+    std::size_t refused = 0;   ///< snaps refused (a ring would not stay simple, a door would close)
+    std::vector<std::string> refusals;  ///< "node/ID: why", one per refusal
+};
+
+/// Node consolidation across inputs, on `result` from merge_documents, in place: only
+/// untagged nodes of osmAG areas and passages, only between nodes whose levels meet (or
+/// that both have none), never within one input. First, each node of a later input goes
+/// to the nearest node of an earlier input within snap_m. Then each node lying within
+/// snap_m of a wall of another input's area, strictly between two of its nodes, is
+/// inserted into that wall. A snap is refused when it would leave a ring that is not
+/// simple (geometry::is_simple), an area with fewer than 3 nodes or a passage with fewer
+/// than 2. No node moves; a wall moves by at most snap_m. Overlaps a snap may create
+/// between areas are not refused here: validation reports them (`osmag merge` exits 1).
+/// O(n · k) for n nodes and k nodes or wall pieces within snap_m of one.
+SnapReport consolidate_nodes(MergeResult& result, const SnapOptions& options = {});
 
 /// The piece of `document` on one level, as one person would draw it: the ways whose
 /// `level` contains it or that have none (structures, ordinary OSM ways), the nodes they

@@ -1,0 +1,242 @@
+// Node consolidation across merged inputs: later nodes onto earlier ones within the snap
+// distance, then nodes into other inputs' walls; every snap checked to keep rings simple.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "osmag/geometry/polygon.hpp"
+#include "osmag/merge/merge.hpp"
+#include "osmag/model/frame.hpp"
+#include "osmag/model/levels.hpp"
+
+namespace osmag::merge {
+namespace {
+
+using io::ElementId;
+using model::LocalPoint;
+
+enum class Kind { other, area, passage };
+
+Kind kind_of(const io::Way& way) {
+    const auto* type = way.tag("osmAG:type");
+    if (!type) return Kind::other;
+    return *type == "area" ? Kind::area : *type == "passage" ? Kind::passage : Kind::other;
+}
+
+class Consolidator {
+public:
+    Consolidator(MergeResult& result, const SnapOptions& options) : r_(result), doc_(result.document), snap_(options.snap_m) {
+        const io::Node* root = nullptr;
+        for (const auto& n : doc_.nodes)
+            if (n.valid_coordinates && (n.attribute("root") || (n.tag("name") && *n.tag("name") == "root"))) root = &n;
+        if (!root && !doc_.nodes.empty()) root = &doc_.nodes.front();
+        const model::LocalFrame frame(root ? root->lat : 0.0, root ? root->lon : 0.0);
+        for (std::size_t k = 0; k < doc_.nodes.size(); ++k) {
+            const auto& n = doc_.nodes[k];
+            if (n.valid_coordinates) at_[n.id] = frame.to_local(n.lat, n.lon);
+        }
+        for (std::size_t w = 0; w < doc_.ways.size(); ++w) {
+            const Kind kind = kind_of(doc_.ways[w]);
+            if (kind == Kind::other) continue;
+            const auto* text = doc_.ways[w].tag("level");
+            const auto levels = text ? model::LevelSet::parse(*text) : std::nullopt;
+            for (const auto id : doc_.ways[w].nodes) {
+                ways_of_[id].push_back(w);
+                auto& l = levels_[id];
+                if (levels) l = model::LevelSet([&] {
+                        std::vector<double> v = l.values();
+                        v.insert(v.end(), levels->values().begin(), levels->values().end());
+                        return v;
+                    }());
+            }
+        }
+    }
+
+    SnapReport run() {
+        if (!(snap_ > 0)) return report_;
+        build_node_grid();
+        merge_nodes();
+        insert_into_walls();
+        remove_replaced();
+        doc_.reindex();
+        return report_;
+    }
+
+private:
+    bool eligible(const io::Node& n) const { return n.tags.empty() && at_.count(n.id) && ways_of_.count(n.id); }
+
+    bool compatible(ElementId a, ElementId b) const {
+        const auto& la = levels_.at(a);
+        const auto& lb = levels_.at(b);
+        return (la.empty() && lb.empty()) || la.intersects(lb);
+    }
+
+    std::pair<long long, long long> cell(LocalPoint p) const {
+        return {static_cast<long long>(std::floor(p.x / snap_)), static_cast<long long>(std::floor(p.y / snap_))};
+    }
+
+    double distance(ElementId a, ElementId b) const {
+        const auto p = at_.at(a), q = at_.at(b);
+        return std::hypot(p.x - q.x, p.y - q.y);
+    }
+
+    // The way's node list with `from` replaced by `to` (repeats next to each other dropped),
+    // or nullopt when that leaves a degenerate or non-simple way.
+    std::optional<std::vector<ElementId>> replaced(const io::Way& way, ElementId from, ElementId to) const {
+        std::vector<ElementId> nodes;
+        for (const auto id : way.nodes) {
+            const ElementId v = id == from ? to : id;
+            if (nodes.empty() || nodes.back() != v) nodes.push_back(v);
+        }
+        return checked(way, std::move(nodes));
+    }
+
+    std::optional<std::vector<ElementId>> checked(const io::Way& way, std::vector<ElementId> nodes) const {
+        if (kind_of(way) == Kind::passage) {
+            if (nodes.size() < 2) return std::nullopt;
+            return nodes;
+        }
+        if (way.closed() && (nodes.size() < 4 || nodes.front() != nodes.back())) return std::nullopt;
+        geometry::Ring ring;
+        for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+            if (!at_.count(nodes[k])) return nodes;  // a node without coordinates: nothing to check
+            ring.push_back(at_.at(nodes[k]));
+        }
+        if (way.closed() && !geometry::is_simple(ring)) return std::nullopt;
+        return nodes;
+    }
+
+    void refuse(ElementId node, const std::string& why) {
+        ++report_.refused;
+        report_.refusals.push_back("node/" + std::to_string(node) + ": " + why);
+    }
+
+    void merge_nodes() {
+        for (std::size_t k = 0; k < doc_.nodes.size(); ++k) {
+            const auto& n = doc_.nodes[k];
+            if (r_.node_input[k] == 0 || !eligible(n)) continue;
+            const auto [cx, cy] = cell(at_.at(n.id));
+            std::optional<std::size_t> best;
+            for (long long dx = -1; dx <= 1; ++dx)
+                for (long long dy = -1; dy <= 1; ++dy)
+                    for (const std::size_t m : grid_[{cx + dx, cy + dy}]) {
+                        const auto& other = doc_.nodes[m];
+                        if (r_.node_input[m] >= r_.node_input[k] || replaced_.count(other.id) ||
+                            !compatible(n.id, other.id) || distance(n.id, other.id) > snap_)
+                            continue;
+                        if (!best || distance(n.id, other.id) < distance(n.id, doc_.nodes[*best].id)) best = m;
+                    }
+            if (best) replace(n.id, doc_.nodes[*best].id);
+        }
+    }
+
+    void replace(ElementId from, ElementId to) {
+        std::vector<std::pair<std::size_t, std::vector<ElementId>>> changes;
+        for (const std::size_t w : ways_of_[from]) {
+            auto nodes = replaced(doc_.ways[w], from, to);
+            if (!nodes) return refuse(from, "joining it to node/" + std::to_string(to) + " would break way/" +
+                                                std::to_string(doc_.ways[w].id));
+            changes.emplace_back(w, std::move(*nodes));
+        }
+        for (auto& [w, nodes] : changes) doc_.ways[w].nodes = std::move(nodes);
+        auto& target = ways_of_[to];
+        target.insert(target.end(), ways_of_[from].begin(), ways_of_[from].end());
+        ways_of_[from].clear();
+        replaced_[from] = to;
+        ++report_.merged;
+    }
+
+    // Each remaining node within snap of another input's area edge, strictly inside it.
+    void insert_into_walls() {
+        for (std::size_t w = 0; w < doc_.ways.size(); ++w) {
+            io::Way& way = doc_.ways[w];
+            if (kind_of(way) != Kind::area || !way.closed()) continue;
+            std::vector<ElementId> nodes{way.nodes.front()};
+            bool changed = false;
+            for (std::size_t k = 0; k + 1 < way.nodes.size(); ++k) {
+                for (const ElementId id : onto_edge(w, way.nodes[k], way.nodes[k + 1])) nodes.push_back(id), changed = true;
+                nodes.push_back(way.nodes[k + 1]);
+            }
+            if (!changed) continue;
+            if (auto ok = checked(way, nodes)) {
+                report_.inserted += ok->size() - way.nodes.size();
+                way.nodes = std::move(*ok);
+            } else {
+                refuse(nodes[1], "inserting nodes into way/" + std::to_string(way.id) + " would make it not simple");
+            }
+        }
+    }
+
+    // The nodes of other inputs to insert between u and v, in order along the edge.
+    std::vector<ElementId> onto_edge(std::size_t w, ElementId u, ElementId v) {
+        if (!at_.count(u) || !at_.count(v)) return {};
+        const LocalPoint a = at_.at(u), b = at_.at(v);
+        const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
+        if (length2 <= 0) return {};
+        std::vector<std::pair<double, ElementId>> found;
+        const auto lo = cell({std::min(a.x, b.x) - snap_, std::min(a.y, b.y) - snap_});
+        const auto hi = cell({std::max(a.x, b.x) + snap_, std::max(a.y, b.y) + snap_});
+        if ((hi.first - lo.first + 1) * (hi.second - lo.second + 1) > 1000000) return {};  // a wall km long: skip
+        for (long long cx = lo.first; cx <= hi.first; ++cx)
+            for (long long cy = lo.second; cy <= hi.second; ++cy) {
+                const auto bucket = grid_.find({cx, cy});
+                if (bucket == grid_.end()) continue;
+                for (const std::size_t k : bucket->second) {
+                    const auto& n = doc_.nodes[k];
+                    if (replaced_.count(n.id) || r_.node_input[k] == r_.way_input[w] || n.id == u || n.id == v) continue;
+                    if (!compatible(n.id, u) || !compatible(n.id, v)) continue;
+                    const LocalPoint p = at_.at(n.id);
+                    const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2;
+                    if (!(t > 0 && t < 1)) continue;
+                    const double off = std::abs((p.x - a.x) * dy - (p.y - a.y) * dx) / std::sqrt(length2);
+                    if (off > snap_ || distance(n.id, u) <= snap_ || distance(n.id, v) <= snap_) continue;
+                    if (std::find(doc_.ways[w].nodes.begin(), doc_.ways[w].nodes.end(), n.id) != doc_.ways[w].nodes.end()) continue;
+                    found.emplace_back(t, n.id);
+                }
+            }
+        std::sort(found.begin(), found.end());
+        std::vector<ElementId> out;
+        for (const auto& [t, id] : found) out.push_back(id);
+        return out;
+    }
+
+    void remove_replaced() {
+        std::vector<io::Node> kept;
+        std::vector<std::size_t> kept_input;
+        for (std::size_t k = 0; k < doc_.nodes.size(); ++k) {
+            if (replaced_.count(doc_.nodes[k].id)) continue;
+            kept.push_back(std::move(doc_.nodes[k]));
+            kept_input.push_back(r_.node_input[k]);
+        }
+        // Layout slots index the element vectors: with nodes gone they would point at the
+        // wrong ones, so the merged file takes JOSM's order instead.
+        if (kept.size() != doc_.nodes.size()) doc_.layout.clear();
+        doc_.nodes = std::move(kept);
+        r_.node_input = std::move(kept_input);
+    }
+
+    void build_node_grid() {
+        for (std::size_t k = 0; k < doc_.nodes.size(); ++k)
+            if (eligible(doc_.nodes[k])) grid_[cell(at_.at(doc_.nodes[k].id))].push_back(k);
+    }
+
+    MergeResult& r_;
+    io::Document& doc_;
+    double snap_;
+    SnapReport report_;
+    std::unordered_map<ElementId, LocalPoint> at_;
+    std::unordered_map<ElementId, std::vector<std::size_t>> ways_of_;
+    std::unordered_map<ElementId, model::LevelSet> levels_;
+    std::unordered_map<ElementId, ElementId> replaced_;
+    std::map<std::pair<long long, long long>, std::vector<std::size_t>> grid_;
+};
+
+}  // namespace
+
+SnapReport consolidate_nodes(MergeResult& result, const SnapOptions& options) {
+    return Consolidator(result, options).run();
+}
+
+}  // namespace osmag::merge
