@@ -1,5 +1,5 @@
-// Exact predicates on pixel corners (integer coordinates, 64-bit products): shared by
-// simplify.cpp and doorways.cpp.
+// Exact predicates on pixel corners (integer coordinates, 64-bit products), shared by the
+// segmentation steps.
 #pragma once
 
 #include <algorithm>
@@ -10,6 +10,11 @@
 namespace osmag::generation::detail {
 
 using Int = std::int64_t;
+
+/// A corner packed into one integer, for hash maps and sets of corners.
+inline std::uint64_t corner_key(GridCorner c) noexcept {
+    return (std::uint64_t(std::uint32_t(c.i)) << 32) | std::uint32_t(c.j);
+}
 
 /// Twice the signed area of triangle abc: > 0 when c is left of a → b.
 inline Int orient(GridCorner a, GridCorner b, GridCorner c) noexcept {

@@ -13,10 +13,6 @@ namespace {
 
 constexpr std::size_t none = static_cast<std::size_t>(-1);
 
-std::uint64_t key(GridCorner c) noexcept {
-    return (std::uint64_t(std::uint32_t(c.i)) << 32) | std::uint32_t(c.j);
-}
-
 struct Vertex {
     GridCorner at;
     std::size_t next = none, prev = none;  // along its ring
@@ -38,7 +34,7 @@ public:
     Graph(const std::vector<const CornerRing*>& rings, const std::vector<RegionCut>& cuts) {
         build_rings(rings, cuts);
         for (std::size_t c = 0; c < cuts.size(); ++c) {
-            const std::size_t a = index_.at(key(cuts[c].a)), b = index_.at(key(cuts[c].b));
+            const std::size_t a = index_.at(corner_key(cuts[c].a)), b = index_.at(corner_key(cuts[c].b));
             if (vertices_[a].cut != none || vertices_[b].cut != none)
                 throw std::logic_error("segment_free_space: a corner ends two cuts");
             vertices_[a].cut = vertices_[b].cut = c;
@@ -88,7 +84,7 @@ private:
     }
 
     void add_vertex(GridCorner at) {
-        if (!index_.emplace(key(at), vertices_.size()).second)
+        if (!index_.emplace(corner_key(at), vertices_.size()).second)
             throw std::logic_error("segment_free_space: a corner lies on two rings");
         vertices_.push_back({at});
     }
@@ -142,15 +138,10 @@ private:
     }
 
     static void finish(TracedFace& face) {
-        Int twice = 0;
         double perimeter = 0;
         const std::size_t n = face.ring.size();
-        for (std::size_t k = 0; k < n; ++k) {
-            const GridCorner a = face.ring[k], b = face.ring[(k + 1) % n];
-            twice += Int{a.i} * b.j - Int{b.i} * a.j;
-            perimeter += std::sqrt(double(distance2(a, b)));
-        }
-        face.twice_area = twice;
+        for (std::size_t k = 0; k < n; ++k) perimeter += std::sqrt(double(distance2(face.ring[k], face.ring[(k + 1) % n])));
+        face.twice_area = twice_signed_area(face.ring);
         face.perimeter = perimeter;
         const auto lowest = std::min_element(face.ring.begin(), face.ring.end(), [](GridCorner x, GridCorner y) {
             return std::tie(x.j, x.i) < std::tie(y.j, y.i);
@@ -169,7 +160,7 @@ void check_simple(const TracedFace& face) {
     if (face.twice_area <= 0)
         throw std::logic_error("segment_free_space: a face is not counter-clockwise (an obstacle without openings)");
     std::vector<std::uint64_t> keys;
-    for (const GridCorner c : face.ring) keys.push_back(key(c));
+    for (const GridCorner c : face.ring) keys.push_back(corner_key(c));
     std::sort(keys.begin(), keys.end());
     if (std::adjacent_find(keys.begin(), keys.end()) != keys.end())
         throw std::logic_error("segment_free_space: a face visits a corner twice");

@@ -2,20 +2,17 @@
 // meet at a pixel corner, a structure area around the grid, rooms and corridors as its
 // children, a passage at every cut.
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "corner_geometry.hpp"
 #include "osmag/generation/generate.hpp"
 
 namespace osmag::generation {
 namespace {
-
-std::uint64_t key(GridCorner c) noexcept {
-    return (std::uint64_t(std::uint32_t(c.i)) << 32) | std::uint32_t(c.j);
-}
 
 std::string numbered(const std::string& prefix, std::size_t n, std::size_t count) {
     const int digits = std::max(2, int(std::to_string(count).size()));
@@ -58,16 +55,11 @@ public:
 private:
     model::GeoPoint origin() const { return options_.origin.value_or(model::GeoPoint{0.0, 0.0}); }
 
+    // The shortest text that reads back as the height exactly.
     std::string height_text() const {
         char buffer[64];
-        std::snprintf(buffer, sizeof buffer, "%.17g", options_.height);
-        // The shortest text that reads back exactly.
-        for (int precision = 1; precision <= 17; ++precision) {
-            char shorter[64];
-            std::snprintf(shorter, sizeof shorter, "%.*g", precision, options_.height);
-            if (std::strtod(shorter, nullptr) == options_.height) return shorter;
-        }
-        return buffer;
+        const auto end = std::to_chars(buffer, buffer + sizeof buffer, options_.height).ptr;
+        return std::string(buffer, end);
     }
 
     std::vector<std::string> area_ids(const Segmentation& seg) const {
@@ -109,14 +101,14 @@ private:
     }
 
     io::ElementId node(GridCorner c) {
-        if (const auto found = nodes_.find(key(c)); found != nodes_.end()) return found->second;
+        if (const auto found = nodes_.find(detail::corner_key(c)); found != nodes_.end()) return found->second;
         const model::GeoPoint geo = frame_.to_geo(local_subpixel_corner(grid_, c, options_.yaw_deg));
         io::Node n;
         n.id = next_node_--;
         n.lat = geo.lat;
         n.lon = geo.lon;
         doc_.add_node(std::move(n));
-        nodes_.emplace(key(c), doc_.nodes.back().id);
+        nodes_.emplace(detail::corner_key(c), doc_.nodes.back().id);
         return doc_.nodes.back().id;
     }
 

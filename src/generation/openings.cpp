@@ -13,10 +13,6 @@
 namespace osmag::generation::detail {
 namespace {
 
-std::uint64_t key(GridCorner c) noexcept {
-    return (std::uint64_t(std::uint32_t(c.i)) << 32) | std::uint32_t(c.j);
-}
-
 struct Candidate {
     Int length2;
     std::size_t ring_a, corner;  // the leaf's end: ring and corner index
@@ -50,7 +46,7 @@ public:
     OpeningFinder(RegionBoundary& boundary, std::vector<RegionCut>& cuts, Int start_radius, Int min_pair_side)
         : boundary_(boundary), cuts_(cuts), start_radius_(std::max<Int>(start_radius, 1)),
           min_pair_side_(std::max<Int>(min_pair_side, 0)) {
-        for (const RegionCut& cut : cuts_) used_.insert(key(cut.a)), used_.insert(key(cut.b));
+        for (const RegionCut& cut : cuts_) used_.insert(corner_key(cut.a)), used_.insert(corner_key(cut.b));
     }
 
     std::size_t run() {
@@ -119,7 +115,7 @@ private:
             });
             for (const Candidate& c : candidates) {
                 if (!everything && c.length2 > radius * radius) break;
-                if (used_.count(key(c.b)) || !free(c)) continue;
+                if (used_.count(corner_key(c.b)) || !free(c)) continue;
                 if (!bridge || beside(component, leaf, cuts_[*bridge], c)) return c;
                 if (!fallback) fallback = c;
             }
@@ -145,7 +141,7 @@ private:
                 if (steps < 2) continue;
                 const GridCorner a{static_cast<int>(u.i + dx / steps * (steps / 2)),
                                    static_cast<int>(u.j + dy / steps * (steps / 2))};
-                if (used_.count(key(a))) continue;
+                if (used_.count(corner_key(a))) continue;
                 for (std::size_t s = 0; s < rings.size(); ++s) {
                     if (component[s] == leaf) continue;
                     for (std::size_t m = 0; m < rings[s]->size(); ++m) {
@@ -163,7 +159,7 @@ private:
                    std::tie(y.length2, y.ring_a, y.corner, y.b.i, y.b.j);
         });
         for (const Candidate& c : candidates)
-            if (!used_.count(key(c.b)) && free(c)) return c;
+            if (!used_.count(corner_key(c.b)) && free(c)) return c;
         return std::nullopt;
     }
 
@@ -206,8 +202,8 @@ private:
             if (!drop || (cut.ring_a == cut.ring_b && cuts_[*drop].ring_a != cuts_[*drop].ring_b)) drop = c;
         }
         if (!drop) return false;
-        used_.erase(key(cuts_[*drop].a));
-        used_.erase(key(cuts_[*drop].b));
+        used_.erase(corner_key(cuts_[*drop].a));
+        used_.erase(corner_key(cuts_[*drop].b));
         boundary_.remove_blocking_segment(cuts_[*drop].a, cuts_[*drop].b);
         cuts_.erase(cuts_.begin() + std::ptrdiff_t(*drop));
         ++dropped_;
@@ -268,18 +264,13 @@ private:
             }
         }
         polygon.push_back(x.b);
-        Int twice = 0;
-        for (std::size_t k = 0; k < polygon.size(); ++k) {
-            const GridCorner a = polygon[k], b = polygon[(k + 1) % polygon.size()];
-            twice += Int{a.i} * b.j - Int{b.i} * a.j;
-        }
-        return twice;
+        return twice_signed_area(polygon);
     }
 
     // The shortest free opening from corner k of ring r (unused) to a ring outside the leaf.
     std::optional<Candidate> nearest_from(const std::vector<std::size_t>& component, std::size_t leaf, std::size_t r,
                                           std::size_t k) const {
-        if (used_.count(key(boundary_.at(r, k)))) return std::nullopt;
+        if (used_.count(corner_key(boundary_.at(r, k)))) return std::nullopt;
         for (Int radius = start_radius_;; radius *= 4) {
             const bool everything = radius > boundary_.extent();
             std::vector<Candidate> candidates = collect(component, leaf, radius, std::make_pair(r, k));
@@ -288,7 +279,7 @@ private:
             });
             for (const Candidate& c : candidates) {
                 if (!everything && c.length2 > radius * radius) break;
-                if (!used_.count(key(c.b)) && free(c)) return c;
+                if (!used_.count(corner_key(c.b)) && free(c)) return c;
             }
             if (everything) return std::nullopt;
         }
@@ -313,7 +304,7 @@ private:
     void collect_from(const std::vector<std::size_t>& component, std::size_t leaf, Int radius, std::size_t r,
                       std::size_t k, std::vector<Candidate>& out) const {
         const GridCorner a = boundary_.at(r, k);
-        if (used_.count(key(a))) return;
+        if (used_.count(corner_key(a))) return;
         std::vector<std::pair<GridCorner, bool>> targets;
         for (const EdgeRef edge : boundary_.edges_near(a, radius)) {
             if (component[edge.ring] == leaf) continue;
@@ -326,8 +317,8 @@ private:
 
     void add(const Candidate& c) {
         cuts_.push_back({c.a, c.b, c.ring_a, c.ring_b, c.b_on, CutKind::opening, c.a_on});
-        used_.insert(key(c.a));
-        used_.insert(key(c.b));
+        used_.insert(corner_key(c.a));
+        used_.insert(corner_key(c.b));
         boundary_.add_blocking_segment(c.a, c.b);
     }
 

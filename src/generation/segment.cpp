@@ -17,10 +17,6 @@ namespace {
 using detail::RegionCut;
 using detail::TracedFaces;
 
-std::uint64_t key(GridCorner c) noexcept {
-    return (std::uint64_t(std::uint32_t(c.i)) << 32) | std::uint32_t(c.j);
-}
-
 // Length over width of the rectangle with the face's area and perimeter (1 when no
 // rectangle has them: a shape rounder than a square).
 double equivalent_aspect(double area, double perimeter) {
@@ -50,15 +46,15 @@ public:
         for (const auto& hole : region.holes) scaled_.push_back(scaled(hole));
         for (const auto& ring : scaled_) rings_.push_back(&ring);
         for (std::size_t r = 0; r < rings_.size(); ++r)
-            for (const GridCorner c : *rings_[r]) ring_of_.emplace(key(c), r);
+            for (const GridCorner c : *rings_[r]) ring_of_.emplace(detail::corner_key(c), r);
     }
 
     /// Adds a doorway cut (in pixel corners); a cut at a point that already ends one is
     /// left out.
     void add_doorway(const DoorwayCut& doorway) {
         const GridCorner a = scaled(doorway.a), b = scaled(doorway.b);
-        const auto ra = ring_of_.find(key(a));
-        const auto rb = doorway.b_inside_edge ? ring_of_.end() : ring_of_.find(key(b));
+        const auto ra = ring_of_.find(detail::corner_key(a));
+        const auto rb = doorway.b_inside_edge ? ring_of_.end() : ring_of_.find(detail::corner_key(b));
         if (ra == ring_of_.end() || (!doorway.b_inside_edge && rb == ring_of_.end()) ||
             (doorway.b_inside_edge && (doorway.b_ring >= rings_.size() || doorway.b_edge >= rings_[doorway.b_ring]->size())))
             throw std::logic_error("segment_free_space: a doorway cut does not end on its region's boundary");

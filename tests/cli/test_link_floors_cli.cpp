@@ -10,6 +10,7 @@
 #include "generator/map_generator.hpp"
 #include "osmag/io/writer.hpp"
 #include "osmag/model/map.hpp"
+#include "merge/floor_links.hpp"
 #include "support/support.hpp"
 
 using osmag::test::run_cli;
@@ -18,17 +19,8 @@ TEST_CASE("osmag link-floors puts back the stairs and elevator links", "[merge][
     const std::string dir = osmag::test::temp_dir();
     const auto generated = osmag::mapgen::generate_map({}).document;
     const auto original = osmag::model::Map::from_string(osmag::io::write_string(generated), "campus.osm");
-    std::set<osmag::io::ElementId> vertical;
-    for (const auto& p : original->graph.passages())
-        if (!original->graph.area(p.from.target).levels.intersects(original->graph.area(p.to.target).levels))
-            vertical.insert(p.way_id);
-    REQUIRE(vertical.size() == 4);
-    auto stripped = generated;
-    stripped.ways.erase(std::remove_if(stripped.ways.begin(), stripped.ways.end(),
-                                       [&](const osmag::io::Way& w) { return vertical.count(w.id) > 0; }),
-                        stripped.ways.end());
-    stripped.layout.clear();
-    stripped.reindex();
+    REQUIRE(osmag::test::floor_links(original->graph).size() == 4);
+    const auto stripped = osmag::test::without_floor_links(generated, original->graph);
     osmag::io::write_file(stripped, dir + "/floors.osm");
     const auto unlinked = run_cli({"plan", dir + "/floors.osm", "--from", "2,2,1", "--to", "58,10,2"});
     CHECK(unlinked.exit_code == 1);  // no route between the floors

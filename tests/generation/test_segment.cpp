@@ -4,15 +4,13 @@
 // both ends of every cut are vertices of both its faces).
 #include <catch2/catch.hpp>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "drawn_grid.hpp"
+#include "corner_polygon.hpp"
 #include "grid_data.hpp"
 #include "osmag/generation/segment.hpp"
 
@@ -22,14 +20,9 @@ using osmag::test::text;
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Polygon = CGAL::Polygon_2<Kernel>;
+using Polygon = osmag::test::CornerPolygon;
 
-Polygon polygon(const CornerRing& ring) {
-    Polygon p;
-    for (const auto c : ring) p.push_back({double(c.i), double(c.j)});
-    return p;
-}
+Polygon polygon(const CornerRing& ring) { return osmag::test::corner_polygon(ring); }
 
 // A face's ring in pixels: "(i,j)" for whole corners, "(i+k/256,j)" otherwise.
 std::string pixels(const CornerRing& ring) {

@@ -4,14 +4,12 @@
 // corner within the tolerance of its simplified ring).
 #include <catch2/catch.hpp>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
-
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "drawn_grid.hpp"
+#include "corner_polygon.hpp"
 #include "grid_data.hpp"
 #include "osmag/generation/simplify.hpp"
 
@@ -21,19 +19,14 @@ using osmag::test::text;
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Polygon = CGAL::Polygon_2<Kernel>;
+using Polygon = osmag::test::CornerPolygon;
 
-Polygon polygon(const CornerRing& ring) {
-    Polygon p;
-    for (const auto& c : ring) p.push_back({double(c.i), double(c.j)});
-    return p;
-}
+Polygon polygon(const CornerRing& ring) { return osmag::test::corner_polygon(ring); }
 
 double distance_to(const Polygon& p, GridCorner c) {
     double best = INFINITY;
     for (auto e = p.edges_begin(); e != p.edges_end(); ++e)
-        best = std::min(best, std::sqrt(CGAL::to_double(CGAL::squared_distance(*e, Kernel::Point_2(c.i, c.j)))));
+        best = std::min(best, std::sqrt(CGAL::to_double(CGAL::squared_distance(*e, osmag::test::CornerKernel::Point_2(c.i, c.j)))));
     return best;
 }
 

@@ -9,6 +9,7 @@
 #include "osmag/generation/rasterize.hpp"
 #include "osmag/io/writer.hpp"
 #include "osmag/model/map.hpp"
+#include "clutter.hpp"
 #include "watershed_peer.hpp"
 
 using namespace osmag::generation;
@@ -24,20 +25,6 @@ CompareResult score(const osmag::model::Map& truth, const OccupancyGrid& grid, c
     return compare_level(truth.graph, candidate->graph, level);
 }
 
-// A table (1.0 m × 0.6 m) at the centre of every room's bounding box.
-void add_tables(OccupancyGrid& grid, const osmag::model::AreaGraph& graph, double level) {
-    for (const auto& area : graph.areas()) {
-        if (area.type != osmag::model::AreaType::room || !area.levels.contains(level)) continue;
-        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-        for (const auto& p : area.polygon) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-        const double res = grid.resolution();
-        const int i0 = int(std::floor(((x0 + x1) / 2 - 0.5 - grid.origin().x) / res));
-        const int j0 = int(std::floor(((y0 + y1) / 2 - 0.3 - grid.origin().y) / res));
-        for (int j = j0; j < j0 + int(std::lround(0.6 / res)); ++j)
-            for (int i = i0; i < i0 + int(std::lround(1.0 / res)); ++i) grid.set(i, j, Cell::occupied);
-    }
-}
-
 }  // namespace
 
 TEST_CASE("osmag generate against distance transform + watershed", "[generation][generate][peer]") {
@@ -50,11 +37,11 @@ TEST_CASE("osmag generate against distance transform + watershed", "[generation]
         double level;
         std::size_t fine, coarse;  // the peer's areas at h-maxima depths 1 and 10 cells
     };
-    for (const Expected e : {Expected{false, 1, 71, 31}, Expected{false, 2, 70, 30}, Expected{true, 1, 293, 31},
-                             Expected{true, 2, 292, 30}}) {
+    for (const Expected e : {Expected{false, 1, 71, 31}, Expected{false, 2, 70, 30}, Expected{true, 1, 294, 31},
+                             Expected{true, 2, 293, 30}}) {
         INFO("tables " << e.tables << ", level " << e.level);
         auto grid = rasterize_level(truth->graph, e.level).grid;
-        if (e.tables) add_tables(grid, truth->graph, e.level);
+        if (e.tables) osmag::test::add_clutter(grid, truth->graph, e.level, {true, 0.0});
         GenerateOptions options;
         options.origin = truth->graph.frame().origin();
         const auto ours = score(*truth, grid, generate_osmag(grid, options).segmentation, e.level);

@@ -13,6 +13,7 @@
 #include "osmag/model/map.hpp"
 #include "osmag/planning/planner.hpp"
 #include "osmag/planning/profile.hpp"
+#include "floor_links.hpp"
 
 using namespace osmag;
 
@@ -48,16 +49,7 @@ TEST_CASE("removed inter-floor passages come back", "[merge][link]") {
     REQUIRE(expected.size() == 4);  // two buildings, an elevator and stairs each, floors 1-2
 
     // The campus without them.
-    io::Document stripped = generated;
-    std::set<io::ElementId> removed;
-    for (const auto& p : original->graph.passages())
-        if (!original->graph.area(p.from.target).levels.intersects(original->graph.area(p.to.target).levels))
-            removed.insert(p.way_id);
-    stripped.ways.erase(std::remove_if(stripped.ways.begin(), stripped.ways.end(),
-                                       [&](const io::Way& w) { return removed.count(w.id) > 0; }),
-                        stripped.ways.end());
-    stripped.layout.clear();
-    stripped.reindex();
+    const auto stripped = test::without_floor_links(generated, original->graph);
     const auto bare = load(stripped);
     REQUIRE(links(bare->graph).empty());
 
