@@ -10,6 +10,7 @@
 #include "osmag/merge/merge.hpp"
 #include "osmag/model/frame.hpp"
 #include "osmag/model/levels.hpp"
+#include "overlap_guard.hpp"
 
 namespace osmag::merge {
 namespace {
@@ -57,6 +58,7 @@ public:
     SnapReport run() {
         if (!(snap_ > 0)) return report_;
         build_node_grid();
+        guard_.emplace(doc_, at_, snap_);
         merge_nodes();
         insert_into_walls();
         remove_replaced();
@@ -133,13 +135,16 @@ private:
     }
 
     void replace(ElementId from, ElementId to) {
-        std::vector<std::pair<std::size_t, std::vector<ElementId>>> changes;
+        WayChanges changes;
         for (const std::size_t w : ways_of_[from]) {
             auto nodes = replaced(doc_.ways[w], from, to);
             if (!nodes) return refuse(from, "joining it to node/" + std::to_string(to) + " would break way/" +
                                                 std::to_string(doc_.ways[w].id));
             changes.emplace_back(w, std::move(*nodes));
         }
+        if (const auto other = guard_->new_overlap(changes))
+            return refuse(from, "joining it to node/" + std::to_string(to) + " would make an area overlap way/" +
+                                    std::to_string(*other));
         for (auto& [w, nodes] : changes) doc_.ways[w].nodes = std::move(nodes);
         auto& target = ways_of_[to];
         target.insert(target.end(), ways_of_[from].begin(), ways_of_[from].end());
@@ -148,25 +153,48 @@ private:
         ++report_.merged;
     }
 
-    // Each remaining node within snap of another input's area edge, strictly inside it.
+    // Each remaining node within snap of another input's area edge, strictly inside it;
+    // never into a door (an edge that is a passage's), which would split the door in two.
     void insert_into_walls() {
+        const auto doors = door_edges();
         for (std::size_t w = 0; w < doc_.ways.size(); ++w) {
             io::Way& way = doc_.ways[w];
             if (kind_of(way) != Kind::area || !way.closed()) continue;
             std::vector<ElementId> nodes{way.nodes.front()};
-            bool changed = false;
+            std::optional<ElementId> first_inserted;
             for (std::size_t k = 0; k + 1 < way.nodes.size(); ++k) {
-                for (const ElementId id : onto_edge(w, way.nodes[k], way.nodes[k + 1])) nodes.push_back(id), changed = true;
-                nodes.push_back(way.nodes[k + 1]);
+                const ElementId u = way.nodes[k], v = way.nodes[k + 1];
+                const auto onto = onto_edge(w, u, v);
+                if (const auto door = doors.find(std::minmax(u, v)); !onto.empty() && door != doors.end()) {
+                    refuse(onto.front(), "it lies in the door of passage way/" + std::to_string(door->second) + " (way/" +
+                                             std::to_string(way.id) + ")");
+                } else if (!onto.empty()) {
+                    if (!first_inserted) first_inserted = onto.front();
+                    nodes.insert(nodes.end(), onto.begin(), onto.end());
+                }
+                nodes.push_back(v);
             }
-            if (!changed) continue;
-            if (auto ok = checked(way, nodes)) {
+            if (!first_inserted) continue;
+            auto ok = checked(way, nodes);
+            if (!ok) {
+                refuse(*first_inserted, "inserting nodes into way/" + std::to_string(way.id) + " would make it not simple");
+            } else if (const auto other = guard_->new_overlap({{w, *ok}})) {
+                refuse(*first_inserted, "inserting nodes into way/" + std::to_string(way.id) +
+                                            " would make it overlap way/" + std::to_string(*other));
+            } else {
                 report_.inserted += ok->size() - way.nodes.size();
                 way.nodes = std::move(*ok);
-            } else {
-                refuse(nodes[1], "inserting nodes into way/" + std::to_string(way.id) + " would make it not simple");
             }
         }
+    }
+
+    // Consecutive node pairs of passages (smaller id first) → the passage's way id.
+    std::map<std::pair<ElementId, ElementId>, ElementId> door_edges() const {
+        std::map<std::pair<ElementId, ElementId>, ElementId> doors;
+        for (const auto& way : doc_.ways)
+            if (kind_of(way) == Kind::passage)
+                for (std::size_t k = 0; k + 1 < way.nodes.size(); ++k) doors[std::minmax(way.nodes[k], way.nodes[k + 1])] = way.id;
+        return doors;
     }
 
     // The nodes of other inputs to insert between u and v, in order along the edge.
@@ -230,6 +258,7 @@ private:
     std::unordered_map<ElementId, std::vector<std::size_t>> ways_of_;
     std::unordered_map<ElementId, model::LevelSet> levels_;
     std::unordered_map<ElementId, ElementId> replaced_;
+    std::optional<OverlapGuard> guard_;
     std::map<std::pair<long long, long long>, std::vector<std::size_t>> grid_;
 };
 

@@ -118,3 +118,50 @@ TEST_CASE("a snap that would close a door is refused", "[merge][snap]") {
     REQUIRE(m.snap.refusals.size() == 1);
     CHECK(m.snap.refusals[0].find("would break way/") != std::string::npos);
 }
+
+TEST_CASE("a node is never inserted into a door", "[merge][snap]") {
+    // A's east wall has a door from (4, 1) to (4, 2); B's west wall, 1 cm off, has a vertex
+    // in front of the middle of that door.
+    const auto a = piece({{0, 0}, {4, 0}, {4, 1}, {4, 2}, {4, 3}, {0, 3}}, "A", "1", {2, 3}, "B");
+    const auto b = piece({{4.01, 0}, {8, 0}, {8, 3}, {4.01, 3}, {4.01, 1.5}}, "B", "1");
+    const auto m = merge_and_snap(a, b);
+    CHECK(m.snap.merged == 2);    // the corners
+    CHECK(m.snap.inserted == 2);  // the door's nodes, into B's wall
+    REQUIRE(m.snap.refused == 1);
+    // B's vertex -6 collides with A's node -6 and is renumbered -16 by the merge.
+    CHECK(m.snap.refusals[0] == "node/-16: it lies in the door of passage way/-11 (way/-10)");
+    const auto map = load(m.result.document, "merged.osm");
+    REQUIRE(map->graph.passages().size() == 1);
+    CHECK(map->graph.passage(0).node_ids.size() == 2);
+    CHECK(map->graph.area(0).node_ids.size() == 6);  // A as drawn
+}
+
+TEST_CASE("a snap that would make two areas overlap is refused", "[merge][snap]") {
+    // B (10 cm further east than A, and longer) has a door whose nodes were drawn 2 cm
+    // inside B, 4 cm from A's east wall: inserting them into that wall would push A
+    // into B. A's corners, 2 cm from B's wall, go into B's wall as usual.
+    const auto a = piece({{0, 0}, {4, 0}, {4, 3}, {0, 3}}, "A", "1");
+    auto b = piece({{4.02, -1}, {8, -1}, {8, 4}, {4.02, 4}}, "B", "1");
+    const model::LocalFrame frame(31.0, 121.0);
+    io::Way door;
+    door.id = -11;
+    for (const auto& [id, y] : {std::pair<io::ElementId, double>{-20, 1.0}, {-21, 2.0}}) {
+        io::Node n;
+        n.id = id;
+        const auto geo = frame.to_geo({4.04, y});
+        n.lat = geo.lat, n.lon = geo.lon;
+        b.add_node(n);
+        door.nodes.push_back(id);
+    }
+    door.set_tag("osmAG:type", "passage");
+    door.set_tag("osmAG:from", "B");
+    door.set_tag("osmAG:to", "A");
+    door.set_tag("level", "1");
+    b.add_way(door);
+    b.reindex();
+    const auto m = merge_and_snap(a, b);
+    CHECK(m.snap.merged == 0);
+    CHECK(m.snap.inserted == 2);  // A's corners into B's wall (B, way/-10 in its piece, is way/-26 now)
+    REQUIRE(m.snap.refused == 1);
+    CHECK(m.snap.refusals[0] == "node/-20: inserting nodes into way/-10 would make it overlap way/-26");
+}

@@ -67,23 +67,30 @@ TEST_CASE("the real map split by level and merged back is the same map", "[merge
     CHECK(findings(*merged) == findings(*original));
     // Consolidated at 5 cm: the level-2 piece's nodes within 5 cm of the level-1 piece's
     // (both used by areas of a common level, the unlevelled outlines) are joined or put into
-    // its walls. That repairs some of the map's own seams and breaks none: fewer errors.
+    // its walls.
     auto snapped_result = merged_result;
     const auto snap = merge::consolidate_nodes(snapped_result);
     CHECK(snap.merged == 14);
-    CHECK(snap.inserted == 50);
-    CHECK(snap.refused == 0);
+    CHECK(snap.inserted == 44);
+    // Refused: 4 insertions into doors (level-2 nodes in front of three level-1 doors,
+    // one of them between two areas, so twice) and one that would push the level-2
+    // outline E1c-F2 into an area.
+    CHECK(snap.refused == 5);
+    std::size_t into_doors = 0, overlaps = 0;
+    for (const auto& line : snap.refusals) {
+        into_doors += line.find("lies in the door of passage") != std::string::npos;
+        overlaps += line.find("would make it overlap") != std::string::npos;
+    }
+    CHECK(into_doors == 4);
+    CHECK(overlaps == 1);
     const auto snapped = load(snapped_result.document, "snapped.osm");
     const auto errors = [](const model::Map& map) {
         std::size_t n = 0;
         for (const auto& d : validation::validate(map.graph, map.diagnostics)) n += d.severity == Severity::error;
         return n;
     };
-    // One passage ("238", between E1-ST-03 and E1c-F1-COR-01) ends with both nodes on
-    // both boundaries but not along the 1.29 m they now share: one error more. The
-    // refusal checks rings only, not passages; `osmag merge` reports the new error and
-    // exits 1 (a known gap, in docs/merge.md).
-    CHECK(errors(*snapped) == errors(*original) + 1);
+    // No new error: the snaps that would have split a door or made an overlap were refused.
+    CHECK(errors(*snapped) == errors(*original));
 }
 
 TEST_CASE("the campus merged with a moved copy of itself: every collision resolved", "[merge][combine]") {

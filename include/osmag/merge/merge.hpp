@@ -62,7 +62,7 @@ struct SnapOptions {
 struct SnapReport {
     std::size_t merged = 0;    ///< nodes replaced by an earlier input's node
     std::size_t inserted = 0;  ///< nodes inserted into another input's wall
-    std::size_t refused = 0;   ///< snaps refused (a ring would not stay simple, a door would close)
+    std::size_t refused = 0;   ///< snaps refused (a ring not simple, a door closed or split, an overlap)
     std::vector<std::string> refusals;  ///< "node/ID: why", one per refusal
 };
 
@@ -73,9 +73,11 @@ struct SnapReport {
 /// snap_m of a wall of another input's area, strictly between two of its nodes, is
 /// inserted into that wall. A snap is refused when it would leave a ring that is not
 /// simple (geometry::is_simple), an area with fewer than 3 nodes or a passage with fewer
-/// than 2. No node moves; a wall moves by at most snap_m. Overlaps a snap may create
-/// between areas are not refused here: validation reports them (`osmag merge` exits 1).
-/// O(n · k) for n nodes and k nodes or wall pieces within snap_m of one.
+/// than 2, when it would make an area overlap another on a level they share that it did
+/// not overlap before (exact geometry::relate), or when the wall piece is a door (an edge
+/// of a passage), which a node inside would split. No node moves; a wall moves by at most
+/// snap_m. O(n · k) for n nodes and k nodes or wall pieces within snap_m of one, plus the
+/// overlap checks: O(na · nb) per changed area and neighbour.
 SnapReport consolidate_nodes(MergeResult& result, const SnapOptions& options = {});
 
 /// The piece of `document` on one level, as one person would draw it: the ways whose
