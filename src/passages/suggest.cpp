@@ -184,7 +184,8 @@ private:
         for (std::size_t k = run.first_segment; k < run.first_segment + run.segment_count; ++k)
             if (pair.segments[k].length > pair.segments[longest].length) longest = k;
         const SharedSegment& segment = pair.segments[longest];
-        if (!pair_matches(options_.between, graph_.area(pair.first), graph_.area(pair.second), document_)) {
+        if (!pair_matches(options_.between, graph_.area(pair.first), graph_.area(pair.second), document_) ||
+            (options_.accept_pair && !options_.accept_pair(pair.first, pair.second))) {
             ++report_.skipped_filter;
             return;
         }

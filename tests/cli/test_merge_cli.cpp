@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <string>
 
 #include "osmag/io/reader.hpp"
@@ -50,4 +51,88 @@ TEST_CASE("osmag merge: two campuses in one map", "[merge][combine][cli]") {
     const auto bad_level = run_cli({"merge", campus, dir + "/north.osm", "--level", "x.osm=1", "-o", dir + "/l.osm"});
     CHECK(bad_level.exit_code == 2);
     CHECK(bad_level.err.find("'x.osm' is not one of the inputs") != std::string::npos);
+}
+
+namespace {
+
+// A piece with the root at (31°, 121°) and one room [x0, x0 + 4] × [0, 3] on level 1,
+// osmAG:id `id`, its nodes numbered from `first_node` down.
+std::string room_piece(double x0, const std::string& id, long first_node) {
+    const osmag::model::LocalFrame frame(31.0, 121.0);
+    std::string xml = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6'>\n"
+                      "  <node id='-1' lat='31' lon='121'><tag k='name' v='root'/></node>\n";
+    const double corners[4][2] = {{x0, 0}, {x0 + 4, 0}, {x0 + 4, 3}, {x0, 3}};
+    char line[200];
+    for (int k = 0; k < 4; ++k) {
+        const auto geo = frame.to_geo({corners[k][0], corners[k][1]});
+        std::snprintf(line, sizeof line, "  <node id='%ld' lat='%.12f' lon='%.12f'/>\n", first_node - k, geo.lat, geo.lon);
+        xml += line;
+    }
+    xml += "  <way id='" + std::to_string(first_node - 10) + "'>";
+    for (int k = 0; k <= 4; ++k) xml += "<nd ref='" + std::to_string(first_node - k % 4) + "'/>";
+    xml += "<tag k='osmAG:type' v='area'/><tag k='osmAG:areaType' v='room'/><tag k='osmAG:id' v='" + id +
+           "'/><tag k='name' v='" + id + "'/><tag k='level' v='1'/></way>\n</osm>\n";
+    return xml;
+}
+
+}  // namespace
+
+TEST_CASE("osmag merge --stitch: a passage where two pieces now share a wall", "[merge][stitch][cli]") {
+    const std::string dir = osmag::test::temp_dir();
+    osmag::test::write_text(dir + "/a.osm", room_piece(0.0, "A", -2));
+    osmag::test::write_text(dir + "/b.osm", room_piece(4.02, "B", -20));  // 2 cm gap
+    // Consolidated but not stitched: one wall, no way through.
+    REQUIRE(run_cli({"merge", dir + "/a.osm", dir + "/b.osm", "-o", dir + "/walled.osm"}).exit_code == 0);
+    CHECK(run_cli({"plan", dir + "/walled.osm", "--from", "1,1.5,1", "--to", "7,1.5,1"}).exit_code == 1);
+    const auto result =
+        run_cli({"merge", dir + "/a.osm", dir + "/b.osm", "--stitch", "-o", dir + "/stitched.osm", "--json"});
+    REQUIRE(result.exit_code == 0);
+    const auto j = nlohmann::json::parse(result.out);
+    CHECK(j["snap"]["joined"] == 2);
+    CHECK(j["stitched"] == 1);
+    CHECK(result.err.find("stitched way/") != std::string::npos);
+    CHECK(result.err.find("between way/-12 \"A\" and way/-30 \"B\", 3 m") != std::string::npos);
+    CHECK(run_cli({"validate", dir + "/stitched.osm"}).out.find(" 0 errors") != std::string::npos);
+    const auto route = run_cli({"plan", dir + "/stitched.osm", "--from", "1,1.5,1", "--to", "7,1.5,1", "--json"});
+    REQUIRE(route.exit_code == 0);
+    CHECK(nlohmann::json::parse(route.out)["length_m"].get<double>() == Approx(6.0).margin(1e-6));
+    // Walls shorter than --stitch-min-width get nothing.
+    const auto short_walls = run_cli({"merge", dir + "/a.osm", dir + "/b.osm", "--stitch", "--stitch-min-width", "5",
+                                      "-o", dir + "/none.osm", "--json"});
+    REQUIRE(short_walls.exit_code == 0);
+    CHECK(nlohmann::json::parse(short_walls.out)["stitched"] == 0);
+}
+
+TEST_CASE("osmag merge: bad inputs get clear messages and no output", "[merge][cli]") {
+    const std::string dir = osmag::test::temp_dir();
+    osmag::test::write_text(dir + "/a.osm", room_piece(0.0, "A", -2));
+    osmag::test::write_text(dir + "/over.osm", room_piece(2.0, "B", -20));  // overlaps A by 2 m
+    const auto overlapping = run_cli({"merge", dir + "/a.osm", dir + "/over.osm", "-o", dir + "/o.osm"});
+    CHECK(overlapping.exit_code == 1);  // written, but with a new error
+    CHECK(overlapping.out.find("overlap.unrelated: inputs 0, merged 1") != std::string::npos);
+    // No floor structure for --building: nothing written.
+    const auto no_floor = run_cli({"merge", dir + "/a.osm", dir + "/over.osm", "--building", "B1", "-o", dir + "/b.osm"});
+    CHECK(no_floor.exit_code == 2);
+    CHECK(no_floor.err.find("no floor to put under building 'B1'") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/b.osm"));
+    // The same file given two levels.
+    const auto twice = run_cli({"merge", dir + "/a.osm", dir + "/over.osm", "--level", dir + "/a.osm=1", "--level",
+                                dir + "/a.osm=2", "-o", dir + "/t.osm"});
+    CHECK(twice.exit_code == 2);
+    CHECK(twice.err.find("given two levels") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/t.osm"));
+    // A map without a root and no --origin.
+    std::string rootless = room_piece(10.0, "C", -40);
+    rootless.replace(rootless.find("<tag k='name' v='root'/>"), std::string("<tag k='name' v='root'/>").size(), "");
+    osmag::test::write_text(dir + "/rootless.osm", rootless);
+    const auto no_root = run_cli({"merge", dir + "/rootless.osm", dir + "/a.osm", "-o", dir + "/r.osm"});
+    CHECK(no_root.exit_code == 2);
+    CHECK(no_root.err.find("rootless.osm") != std::string::npos);
+    CHECK(no_root.err.find("root") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/r.osm"));
+    // With --origin, the merged map gets a root there.
+    const auto origin = run_cli({"merge", dir + "/rootless.osm", dir + "/a.osm", "--origin", "31,121", "-o", dir + "/r.osm"});
+    CHECK(origin.exit_code == 0);
+    CHECK(origin.err.find("added a root node") != std::string::npos);
+    CHECK(run_cli({"validate", dir + "/r.osm"}).out.find("model.no_root") == std::string::npos);
 }

@@ -6,11 +6,13 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "osmag/io/document.hpp"
 #include "osmag/model/area_graph.hpp"
+#include "osmag/passages/suggest.hpp"
 
 namespace osmag::merge {
 
@@ -79,6 +81,38 @@ struct SnapReport {
 /// snap_m. O(n · k) for n nodes and k nodes or wall pieces within snap_m of one, plus the
 /// overlap checks: O(na · nb) per changed area and neighbour.
 SnapReport consolidate_nodes(MergeResult& result, const SnapOptions& options = {});
+
+struct StitchReport {
+    /// The passages added, in the suggestion's terms (areas as indices of `graph`).
+    passages::SuggestReport suggested;
+    /// The merged document's area graph, built before the passages were added: what the
+    /// area indices of `suggested` refer to.
+    std::unique_ptr<model::AreaGraph> graph;
+    Diagnostics build_diagnostics;
+};
+
+/// `osmag merge --stitch`: where leaf areas of different inputs share a wall with no
+/// passage (after consolidate_nodes), adds the passage `osmag passages --suggest` would
+/// (passages::suggest_passages with `options`, restricted to pairs from different
+/// inputs): on the wall's longest straight segment, tagged osmAG:suggested=yes. Extends
+/// result.way_input and node_input for what it adds (the input of the pair's first area).
+/// O(suggest_passages).
+StitchReport stitch_seams(MergeResult& result, passages::SuggestOptions options = {});
+
+struct BuildingReport {
+    io::ElementId way_id = 0;         ///< the new structure area
+    std::string osmag_id;             ///< its osmAG:id: the name, made unique like merge's
+    std::vector<io::ElementId> floors;  ///< the floor structure areas (way ids) put under it
+};
+
+/// `osmag merge --building NAME`: one new structure area over the floors. The floors are
+/// the structure areas with a level and no `osmAG:parent`; the building's outline is the
+/// convex hull of their vertices (CGAL, exact predicates; its nodes are the floors' own,
+/// none created), counter-clockwise, with name NAME, osmAG:id NAME (NAME-2 … when taken),
+/// level = every floor's level; each floor gets osmAG:parent = that osmAG:id. `graph`
+/// must describe `document`. Throws std::invalid_argument when there is no such floor or
+/// the hull is degenerate (all vertices on one line). O(v log v) in the floors' vertices.
+BuildingReport add_building(io::Document& document, const model::AreaGraph& graph, const std::string& name);
 
 /// The piece of `document` on one level, as one person would draw it: the ways whose
 /// `level` contains it or that have none (structures, ordinary OSM ways), the nodes they

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct SuggestOptions {
     /// A centred opening of this width (metres) instead of the whole segment; a segment
     /// not longer than it gets the whole segment. Needs new nodes.
     std::optional<double> door_width;
+    /// When set, a pair must also pass this test (`osmag merge --stitch`: areas from
+    /// different inputs). Pairs it rejects count as skipped_filter.
+    std::function<bool(AreaIndex, AreaIndex)> accept_pair;
 };
 
 /// Parses "corridor,room" into two kinds. A single kind "room" becomes {"room", "*"}: a
