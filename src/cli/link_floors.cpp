@@ -24,7 +24,8 @@ nlohmann::json to_json(const model::AreaGraph& g, const merge::LinkReport& r) {
     for (const auto& link : r.added)
         added.push_back({{"lower", area(link.lower)},
                          {"upper", area(link.upper)},
-                         {"passage", io::ElementRef{io::ElementType::way, link.way_id}.str()}});
+                         {"passage", io::ElementRef{io::ElementType::way, link.way_id}.str()},
+                         {"snapped", link.snapped}});
     for (const auto& [lower, upper] : r.no_shared_wall) unlinked.push_back({{"lower", area(lower)}, {"upper", area(upper)}});
     for (const auto a : r.unpaired) unpaired.push_back(area(a));
     return {{"added", added}, {"existing", r.existing}, {"no_shared_wall", unlinked}, {"unpaired", unpaired}};
@@ -42,11 +43,12 @@ int run(const LinkCliOptions& o) {
         std::cout << to_json(map->graph, report).dump(2) << '\n';
     } else {
         for (const auto& link : report.added)
-            std::cout << "linked " << describe(link.lower) << " to " << describe(link.upper) << '\n';
+            std::cout << "linked " << describe(link.lower) << " to " << describe(link.upper)
+                      << (link.snapped ? " (walls joined within --snap)" : "") << '\n';
     }
     for (const auto& [lower, upper] : report.no_shared_wall)
         std::cerr << "osmag link-floors: " << describe(lower) << " and " << describe(upper)
-                  << " overlap but share no wall (no two nodes in common): not linked\n";
+                  << " overlap but share no wall (no two nodes in common, none within --snap): not linked\n";
     for (const auto a : report.unpaired)
         std::cerr << "osmag link-floors: " << describe(a) << " has no partner on the level above or below\n";
     std::cerr << "osmag link-floors: " << report.added.size() << " inter-floor passages added, " << report.existing
@@ -63,6 +65,9 @@ const Registrar registrar{
         app.add_flag("-O,--overwrite", o->overwrite, "replace the output file if it exists");
         app.add_option("--min-overlap", o->link.min_overlap,
                        "share of the smaller footprint two areas must overlap to be one shaft (default 0.5)")
+            ->check(CLI::Range(0.0, 1.0));
+        app.add_option("--snap", o->link.snap_m,
+                       "metres within which a wall of each area is joined when they share none (default 0.05; 0: never)")
             ->check(CLI::Range(0.0, 1.0));
         app.add_flag("--json", o->json, "what was linked, as JSON");
         return [o] { return run(*o); };

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "osmag/geometry/boolean.hpp"
+#include "osmag/geometry/polygon.hpp"
 #include "osmag/model/levels.hpp"
 
 namespace osmag::merge {
@@ -55,6 +56,9 @@ public:
                         ++report.existing;
                     } else if (const auto wall = shared_wall(lower, upper, levels[k], levels[k + 1])) {
                         report.added.push_back(add_passage(lower, upper, *wall, levels[k + 1]));
+                    } else if (const auto joined = snap_wall(lower, upper, levels[k], levels[k + 1])) {
+                        report.added.push_back(add_passage(lower, upper, *joined, levels[k + 1]));
+                        report.added.back().snapped = true;
                     } else {
                         report.no_shared_wall.emplace_back(lower, upper);
                     }
@@ -63,6 +67,7 @@ public:
             if (area.is_leaf() && (vertical_type(area) || named_vertical(area)) && !paired.count(area.index) &&
                 !linked_to_other_level(area.index))
                 report.unpaired.push_back(area.index);
+        remove_replaced();
         doc_.reindex();
         return report;
     }
@@ -117,6 +122,57 @@ private:
         return best;
     }
 
+    // No shared wall: a wall of `lower` and one of `upper`, each used by no other leaf on
+    // the two levels, whose ends lie within snap_m of each other; the upper wall's nodes
+    // are replaced by the lower's. The longest such wall, if the upper ring stays simple.
+    std::optional<std::pair<io::ElementId, io::ElementId>> snap_wall(AreaIndex lower, AreaIndex upper, double level0,
+                                                                     double level1) {
+        const Area& a = graph_.area(lower);
+        const Area& b = graph_.area(upper);
+        if (!(options_.snap_m > 0) || a.polygon.size() != a.node_ids.size() || b.polygon.size() != b.node_ids.size())
+            return std::nullopt;
+        const auto near = [&](model::LocalPoint p, model::LocalPoint q) {
+            return std::hypot(p.x - q.x, p.y - q.y) <= options_.snap_m;
+        };
+        const auto alone = [&](io::ElementId id) { return only_these(id, lower, upper, level0, level1); };
+        std::optional<std::pair<std::size_t, std::size_t>> best;  // edge k of a, edge m of b
+        double best_length = 0;
+        for (std::size_t k = 0; k < a.node_ids.size(); ++k) {
+            const std::size_t k1 = (k + 1) % a.node_ids.size();
+            if (!alone(a.node_ids[k]) || !alone(a.node_ids[k1])) continue;
+            for (std::size_t m = 0; m < b.node_ids.size(); ++m) {
+                const std::size_t m1 = (m + 1) % b.node_ids.size();
+                if (!alone(b.node_ids[m]) || !alone(b.node_ids[m1])) continue;
+                if (!near(a.polygon[k], b.polygon[m]) || !near(a.polygon[k1], b.polygon[m1])) continue;
+                const double length = std::hypot(a.polygon[k1].x - a.polygon[k].x, a.polygon[k1].y - a.polygon[k].y);
+                if (length > 2 * options_.snap_m && (!best || length > best_length)) best = {{k, m}}, best_length = length;
+            }
+        }
+        if (!best) return std::nullopt;
+        const auto [k, m] = *best;
+        const std::size_t k1 = (k + 1) % a.node_ids.size(), m1 = (m + 1) % b.node_ids.size();
+        geometry::Ring moved = b.polygon;
+        moved[m] = a.polygon[k], moved[m1] = a.polygon[k1];
+        if (!geometry::is_simple(moved)) return std::nullopt;
+        replace_node(b.node_ids[m], a.node_ids[k]);
+        replace_node(b.node_ids[m1], a.node_ids[k1]);
+        return std::make_pair(a.node_ids[k], a.node_ids[k1]);
+    }
+
+    void replace_node(io::ElementId from, io::ElementId to) {
+        if (from == to) return;
+        for (auto& way : doc_.ways) std::replace(way.nodes.begin(), way.nodes.end(), from, to);
+        replaced_.insert(from);
+    }
+
+    void remove_replaced() {
+        if (replaced_.empty()) return;
+        doc_.nodes.erase(std::remove_if(doc_.nodes.begin(), doc_.nodes.end(),
+                                        [&](const io::Node& n) { return replaced_.count(n.id) && n.tags.empty(); }),
+                         doc_.nodes.end());
+        doc_.layout.clear();  // layout slots index the element vectors, which changed
+    }
+
     bool only_these(io::ElementId node, AreaIndex a, AreaIndex b, double level0, double level1) const {
         const auto found = areas_at_node_.find(node);
         if (found == areas_at_node_.end()) return true;
@@ -156,6 +212,7 @@ private:
     const LinkOptions& options_;
     std::map<io::ElementId, std::set<AreaIndex>> areas_at_node_;
     std::set<std::pair<AreaIndex, AreaIndex>> linked_;
+    std::set<io::ElementId> replaced_;
 };
 
 }  // namespace
