@@ -6,6 +6,8 @@
 #   generate-grid.png    the bundled campus's floor 1 as an occupancy grid (osmag rasterize)
 #   generate-campus.png  that grid segmented back into an osmAG floor (osmag generate)
 #   generate-depot.png   Nav2's depot map segmented (when ../shared/data/grids is there)
+#   merge-floors.png     the campus's two floors generated apart, merged under one
+#                        building, their stairs marked, linked, and a route between them
 # Usage: tools/pictures.sh   (after building; OSMAG=path/to/osmag and OSMAG_REAL_DATA=folder
 # of the real maps override the defaults build/bin/osmag and ../shared/data/real)
 set -euo pipefail
@@ -22,6 +24,27 @@ trap 'rm -rf "$scratch"' EXIT
 python3 tools/pgm_to_png.py "$scratch/floor.pgm" "$out/generate-grid.png"
 "$osmag" generate "$scratch/floor.yaml" --origin 31.178,121.59 -o "$scratch/floor.osm"
 "$osmag" render "$scratch/floor.osm" --width 1600 -O -o "$out/generate-campus.png"
+# docs/merge.md's workflow: floors → generate → merge → (mark the stairs, as in JOSM) →
+# link-floors → plan.
+for level in 1 2; do
+  "$osmag" rasterize data/campus.osm --level $level -o "$scratch/f$level.yaml"
+  "$osmag" generate "$scratch/f$level.yaml" --origin 31.178,121.59 --level $level --name F$level --height 3.2 \
+    -o "$scratch/g$level.osm"
+done
+"$osmag" merge "$scratch/g1.osm" "$scratch/g2.osm" --building B -o "$scratch/merged.osm"
+python3 - "$scratch/merged.osm" <<'PY'
+import sys, xml.etree.ElementTree as ET
+tree = ET.parse(sys.argv[1])
+for way in tree.getroot().iter("way"):
+    for tag in way.iter("tag"):
+        if tag.get("k") == "name" and tag.get("v") in ("F1-R12", "F1-R15", "F2-R07", "F2-R16"):
+            ET.SubElement(way, "tag", k="osmAG:areaType", v="stairs")
+            for t in list(way.iter("tag")):
+                if t.get("k") == "osmAG:areaType" and t.get("v") != "stairs": way.remove(t)
+tree.write(sys.argv[1], encoding="UTF-8", xml_declaration=True)
+PY
+"$osmag" link-floors "$scratch/merged.osm" -o "$scratch/linked.osm"
+"$osmag" render "$scratch/linked.osm" --from 2,2,1 --to 5,10,2 --width 1600 -O -o "$out/merge-floors.png"
 depot=${OSMAG_GRID_DATA:-../shared/data/grids}/depot.yaml
 if [ -f "$depot" ]; then
   "$osmag" generate "$depot" --origin 31.178,121.59 -o "$scratch/depot.osm"

@@ -157,6 +157,7 @@ private:
     // never into a door (an edge that is a passage's), which would split the door in two.
     void insert_into_walls() {
         const auto doors = door_edges();
+        const auto hits = wall_hits();
         for (std::size_t w = 0; w < doc_.ways.size(); ++w) {
             io::Way& way = doc_.ways[w];
             if (kind_of(way) != Kind::area || !way.closed()) continue;
@@ -164,7 +165,12 @@ private:
             std::optional<ElementId> first_inserted;
             for (std::size_t k = 0; k + 1 < way.nodes.size(); ++k) {
                 const ElementId u = way.nodes[k], v = way.nodes[k + 1];
-                const auto onto = onto_edge(w, u, v);
+                const auto hit = hits.find({w, k});
+                if (hit == hits.end()) {
+                    nodes.push_back(v);
+                    continue;
+                }
+                const auto& onto = hit->second;
                 if (const auto door = doors.find(std::minmax(u, v)); !onto.empty() && door != doors.end()) {
                     refuse(onto.front(), "it lies in the door of passage way/" + std::to_string(door->second) + " (way/" +
                                              std::to_string(way.id) + ")");
@@ -197,37 +203,65 @@ private:
         return doors;
     }
 
-    // The nodes of other inputs to insert between u and v, in order along the edge.
-    std::vector<ElementId> onto_edge(std::size_t w, ElementId u, ElementId v) {
-        if (!at_.count(u) || !at_.count(v)) return {};
-        const LocalPoint a = at_.at(u), b = at_.at(v);
-        const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
-        if (length2 <= 0) return {};
-        std::vector<std::pair<double, ElementId>> found;
-        const auto lo = cell({std::min(a.x, b.x) - snap_, std::min(a.y, b.y) - snap_});
-        const auto hi = cell({std::max(a.x, b.x) + snap_, std::max(a.y, b.y) + snap_});
-        if ((hi.first - lo.first + 1) * (hi.second - lo.second + 1) > 1000000) return {};  // a wall km long: skip
-        for (long long cx = lo.first; cx <= hi.first; ++cx)
-            for (long long cy = lo.second; cy <= hi.second; ++cy) {
-                const auto bucket = grid_.find({cx, cy});
-                if (bucket == grid_.end()) continue;
-                for (const std::size_t k : bucket->second) {
-                    const auto& n = doc_.nodes[k];
-                    if (replaced_.count(n.id) || r_.node_input[k] == r_.way_input[w] || n.id == u || n.id == v) continue;
-                    if (!compatible(n.id, u) || !compatible(n.id, v)) continue;
-                    const LocalPoint p = at_.at(n.id);
-                    const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2;
-                    if (!(t > 0 && t < 1)) continue;
-                    const double off = std::abs((p.x - a.x) * dy - (p.y - a.y) * dx) / std::sqrt(length2);
-                    if (off > snap_ || distance(n.id, u) <= snap_ || distance(n.id, v) <= snap_) continue;
-                    if (std::find(doc_.ways[w].nodes.begin(), doc_.ways[w].nodes.end(), n.id) != doc_.ways[w].nodes.end()) continue;
-                    found.emplace_back(t, n.id);
-                }
+    // Per area edge (way index, index of its first node): the nodes of other inputs to
+    // insert into it, in order along it. Edges are found through a coarse grid of their
+    // boxes grown by the snap, so each node looks in its own cell only.
+    using EdgeKey = std::pair<std::size_t, std::size_t>;
+    std::map<EdgeKey, std::vector<ElementId>> wall_hits() const {
+        const double size = std::max(1.0, 4 * snap_);
+        const auto coarse = [&](double v) { return static_cast<long long>(std::floor(v / size)); };
+        std::unordered_map<long long, std::unordered_map<long long, std::vector<EdgeKey>>> edges;
+        for (std::size_t w = 0; w < doc_.ways.size(); ++w) {
+            const io::Way& way = doc_.ways[w];
+            if (kind_of(way) != Kind::area || !way.closed()) continue;
+            for (std::size_t k = 0; k + 1 < way.nodes.size(); ++k) {
+                if (!at_.count(way.nodes[k]) || !at_.count(way.nodes[k + 1])) continue;
+                const LocalPoint a = at_.at(way.nodes[k]), b = at_.at(way.nodes[k + 1]);
+                const long long x0 = coarse(std::min(a.x, b.x) - snap_), x1 = coarse(std::max(a.x, b.x) + snap_);
+                const long long y0 = coarse(std::min(a.y, b.y) - snap_), y1 = coarse(std::max(a.y, b.y) + snap_);
+                if ((x1 - x0 + 1) * (y1 - y0 + 1) > 1000000) continue;  // a wall kilometres long: skip
+                for (long long x = x0; x <= x1; ++x)
+                    for (long long y = y0; y <= y1; ++y) edges[x][y].emplace_back(w, k);
             }
-        std::sort(found.begin(), found.end());
-        std::vector<ElementId> out;
-        for (const auto& [t, id] : found) out.push_back(id);
+        }
+        std::map<EdgeKey, std::vector<std::pair<double, ElementId>>> found;
+        for (std::size_t k = 0; k < doc_.nodes.size(); ++k) {
+            const auto& n = doc_.nodes[k];
+            if (!eligible(n) || replaced_.count(n.id)) continue;
+            const LocalPoint p = at_.at(n.id);
+            const auto column = edges.find(coarse(p.x));
+            if (column == edges.end()) continue;
+            const auto cell = column->second.find(coarse(p.y));
+            if (cell == column->second.end()) continue;
+            for (const auto& [w, e] : cell->second)
+                if (const auto t = position_on_edge(k, w, e)) found[{w, e}].emplace_back(*t, n.id);
+        }
+        std::map<EdgeKey, std::vector<ElementId>> out;
+        for (auto& [edge, hits] : found) {
+            std::sort(hits.begin(), hits.end());
+            for (const auto& [t, id] : hits) out[edge].push_back(id);
+        }
         return out;
+    }
+
+    // Where node k lies along edge e of way w (0 < t < 1), when it is to be inserted there:
+    // another input's, on a level of both ends, within snap of the edge and farther than
+    // snap from both ends, not already in the way.
+    std::optional<double> position_on_edge(std::size_t k, std::size_t w, std::size_t e) const {
+        const auto& n = doc_.nodes[k];
+        const auto& nodes = doc_.ways[w].nodes;
+        const ElementId u = nodes[e], v = nodes[e + 1];
+        if (r_.node_input[k] == r_.way_input[w] || n.id == u || n.id == v) return std::nullopt;
+        if (!compatible(n.id, u) || !compatible(n.id, v)) return std::nullopt;
+        const LocalPoint a = at_.at(u), b = at_.at(v), p = at_.at(n.id);
+        const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
+        if (!(length2 > 0)) return std::nullopt;
+        const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2;
+        if (!(t > 0 && t < 1)) return std::nullopt;
+        const double off = std::abs((p.x - a.x) * dy - (p.y - a.y) * dx) / std::sqrt(length2);
+        if (off > snap_ || distance(n.id, u) <= snap_ || distance(n.id, v) <= snap_) return std::nullopt;
+        if (std::find(nodes.begin(), nodes.end(), n.id) != nodes.end()) return std::nullopt;
+        return t;
     }
 
     void remove_replaced() {

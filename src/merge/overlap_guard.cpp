@@ -80,6 +80,25 @@ bool OverlapGuard::levels_meet(std::size_t a, std::size_t b) const {
     return la->second.intersects(lb->second);
 }
 
+model::Box OverlapGuard::changed_region(const std::vector<io::ElementId>& before,
+                                       const std::vector<io::ElementId>& after) const {
+    // What moved: nodes in one list and not the other, with their neighbours there. A new
+    // overlap lies in the region between the old and the new wall, inside this box.
+    model::Box box;
+    const auto add_changed = [&](const std::vector<io::ElementId>& ring, const std::vector<io::ElementId>& other) {
+        if (ring.size() < 2) return;
+        const std::size_t n = ring.size() - 1;  // closed: the last repeats the first
+        for (std::size_t k = 0; k < n; ++k) {
+            if (std::find(other.begin(), other.end(), ring[k]) != other.end()) continue;
+            for (const std::size_t j : {(k + n - 1) % n, k, (k + 1) % n})
+                if (const auto p = positions_.find(ring[j]); p != positions_.end()) box.add(p->second.x, p->second.y);
+        }
+    };
+    add_changed(before, after);
+    add_changed(after, before);
+    return box;
+}
+
 std::optional<io::ElementId> OverlapGuard::new_overlap(const WayChanges& changes) const {
     const auto after = [&](std::size_t w) -> const std::vector<io::ElementId>& {
         for (const auto& [changed, nodes] : changes)
@@ -90,8 +109,9 @@ std::optional<io::ElementId> OverlapGuard::new_overlap(const WayChanges& changes
         if (!boxes_.count(w)) continue;
         const auto before_w = ring(document_.ways[w].nodes), after_w = ring(nodes);
         if (!before_w || !after_w) continue;
+        const model::Box region = changed_region(document_.ways[w].nodes, nodes);
         for (const std::size_t other : neighbours(w)) {
-            if (!levels_meet(w, other)) continue;
+            if (!levels_meet(w, other) || !boxes_.at(other).intersects(region)) continue;
             const auto before_o = ring(document_.ways[other].nodes), after_o = ring(after(other));
             if (!before_o || !after_o) continue;
             if (geometry::relate(*after_w, *after_o).interiors_overlap &&

@@ -38,6 +38,7 @@ private:
     std::optional<geometry::Ring> ring(const std::vector<io::ElementId>& nodes) const;
     std::vector<std::size_t> neighbours(std::size_t way) const;
     bool levels_meet(std::size_t a, std::size_t b) const;
+    model::Box changed_region(const std::vector<io::ElementId>& before, const std::vector<io::ElementId>& after) const;
 
     const io::Document& document_;
     const std::unordered_map<io::ElementId, model::LocalPoint>& positions_;

@@ -28,6 +28,27 @@ void BM_MergeRealMapPieces(benchmark::State& state) {
 }
 BENCHMARK(BM_MergeRealMapPieces)->Unit(benchmark::kMillisecond);
 
+/// The same pieces merged, consolidated at 5 cm (with the ring, door and overlap checks)
+/// and stitched: `osmag merge --stitch` without reading and writing.
+void BM_MergeSnapStitchRealMapPieces(benchmark::State& state) {
+    const auto map = osmag::bench::load_real_map(state);
+    if (!map) return;
+    const auto one = osmag::model::Map::from_string(
+        osmag::io::write_string(osmag::merge::extract_level(map->document, 1.0)), "level1.osm");
+    const auto two = osmag::model::Map::from_string(
+        osmag::io::write_string(osmag::merge::extract_level(map->document, 2.0)), "level2.osm");
+    const std::vector<osmag::merge::MergeInput> inputs{{"level1.osm", &one->document, &one->graph},
+                                                       {"level2.osm", &two->document, &two->graph}};
+    std::size_t stitched = 0;
+    for (auto _ : state) {
+        auto result = osmag::merge::merge_documents(inputs);
+        osmag::merge::consolidate_nodes(result);
+        stitched = osmag::merge::stitch_seams(result, {}).suggested.passages.size();
+    }
+    state.counters["stitched"] = static_cast<double>(stitched);
+}
+BENCHMARK(BM_MergeSnapStitchRealMapPieces)->Unit(benchmark::kMillisecond);
+
 /// 200 pairs (5 % of them wrong by metres), rigid, with --robust: every pair of pairs is
 /// under the 5,000-trial cap only below 101 pairs, so these are 5,000 random trials.
 void BM_AlignRobust200Pairs(benchmark::State& state) {
