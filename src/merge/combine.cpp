@@ -231,17 +231,21 @@ private:
 
 }  // namespace
 
-io::Document extract_level(const io::Document& document, double level) {
+namespace {
+
+// The ways `keep` accepts, the nodes they use, every tagged node and every node no way
+// uses; relations and comments as they are.
+template <typename Keep>
+io::Document piece_of(const io::Document& document, Keep keep) {
     io::Document out = document;
     out.ways.clear();
     out.nodes.clear();
     out.layout.clear();
     std::set<ElementId> used, used_anywhere;
-    for (const auto& way : document.ways) {
+    for (std::size_t w = 0; w < document.ways.size(); ++w) {
+        const auto& way = document.ways[w];
         for (const auto id : way.nodes) used_anywhere.insert(id);
-        const auto* text = way.tag("level");
-        const auto levels = text ? model::LevelSet::parse(*text) : std::nullopt;
-        if (text && levels && !levels->contains(level)) continue;
+        if (!keep(w)) continue;
         out.ways.push_back(way);
         for (const auto id : way.nodes) used.insert(id);
     }
@@ -249,6 +253,37 @@ io::Document extract_level(const io::Document& document, double level) {
         if (used.count(node.id) || !node.tags.empty() || !used_anywhere.count(node.id)) out.nodes.push_back(node);
     out.reindex();
     return out;
+}
+
+}  // namespace
+
+io::Document extract_level(const io::Document& document, double level) {
+    return piece_of(document, [&](std::size_t w) {
+        const auto* text = document.ways[w].tag("level");
+        const auto levels = text ? model::LevelSet::parse(*text) : std::nullopt;
+        return !(text && levels && !levels->contains(level));
+    });
+}
+
+std::pair<io::Document, io::Document> split_subtrees(const io::Document& document, const model::AreaGraph& graph,
+                                                     const std::vector<model::AreaIndex>& tops) {
+    std::set<std::size_t> inside;  // way indices of the subtrees' areas
+    std::vector<model::AreaIndex> stack = tops;
+    std::set<model::AreaIndex> seen;
+    while (!stack.empty()) {
+        const model::AreaIndex a = stack.back();
+        stack.pop_back();
+        if (!seen.insert(a).second) continue;
+        inside.insert(graph.area(a).way);
+        for (const auto child : graph.area(a).children) stack.push_back(child);
+    }
+    std::set<std::size_t> touching;  // passages with an end in the subtree
+    for (const auto& p : graph.passages())
+        if ((p.from.resolved() && inside.count(graph.area(p.from.target).way)) ||
+            (p.to.resolved() && inside.count(graph.area(p.to.target).way)))
+            touching.insert(p.way);
+    return {piece_of(document, [&](std::size_t w) { return inside.count(w) || touching.count(w); }),
+            piece_of(document, [&](std::size_t w) { return !inside.count(w); })};
 }
 
 MergeResult merge_documents(const std::vector<MergeInput>& inputs) {

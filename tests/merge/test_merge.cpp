@@ -4,6 +4,7 @@
 // collision resolved and every reference still inside its own copy; one root.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -12,10 +13,14 @@
 #include "generator/map_generator.hpp"
 #include "osmag/io/writer.hpp"
 #include "osmag/merge/align.hpp"
+#include "osmag/merge/link_floors.hpp"
 #include "osmag/merge/merge.hpp"
 #include "osmag/model/levels.hpp"
 #include "osmag/model/map.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/profile.hpp"
 #include "osmag/validation/validator.hpp"
+#include "floor_links.hpp"
 #include "support/support.hpp"
 
 using namespace osmag;
@@ -130,4 +135,61 @@ TEST_CASE("the campus merged with a moved copy of itself: every collision resolv
     CHECK(merged->graph.find_areas_by_osmag_id("B1-F1-ELEV-2").size() == 1);
     CHECK(findings(*merged).count("model.duplicate_osmag_id") == 0);
     CHECK(findings(*merged).count("model.multiple_roots") == 0);
+}
+
+TEST_CASE("the real map split by building and merged back is the same map", "[merge][combine][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto original = model::Map::load(path);
+    // Building E1d: its two floors name their building (way/-125797), which the map does
+    // not have; the floors with their rooms and doors are one piece, the rest the other.
+    std::vector<model::AreaIndex> floors;
+    for (const auto& area : original->graph.areas())
+        if (area.parent_ref.text == "-125797") floors.push_back(area.index);
+    REQUIRE(floors.size() == 2);
+    const auto [inside, outside] = merge::split_subtrees(original->document, original->graph, floors);
+    const auto building = load(inside, "building.osm"), rest = load(outside, "rest.osm");
+    CHECK(building->graph.areas().size() == 26 + 25);
+    CHECK(rest->graph.areas().size() == original->graph.areas().size() - 51);
+    const auto merged_result = merge::merge_documents({{"building.osm", &building->document, &building->graph},
+                                                       {"rest.osm", &rest->document, &rest->graph}});
+    CHECK(merged_result.report.renumbered_nodes == 0);
+    CHECK(merged_result.report.renumbered_ways == 0);
+    const auto merged = load(merged_result.document, "merged.osm");
+    CHECK(merged->document.nodes.size() == original->document.nodes.size());
+    CHECK(merged->document.ways.size() == original->document.ways.size());
+    CHECK(merged->graph.passages().size() == original->graph.passages().size());
+    CHECK(references(merged->graph) == references(original->graph));
+    CHECK(findings(*merged) == findings(*original));
+}
+
+TEST_CASE("the campus's floors as separate files, merged and linked: the same routes", "[merge][combine][link]") {
+    const auto campus = load(mapgen::generate_map({}).document, "campus.osm");
+    // Each floor as its author would draw it: its areas and doors, no link to another floor.
+    const auto unlinked = test::without_floor_links(campus->document, campus->graph);
+    const auto one = load(merge::extract_level(unlinked, 1.0), "floor1.osm");
+    const auto two = load(merge::extract_level(unlinked, 2.0), "floor2.osm");
+    auto merged_result =
+        merge::merge_documents({{"floor1.osm", &one->document, &one->graph}, {"floor2.osm", &two->document, &two->graph}});
+    // 34 nodes of floor 2 lie where a node of a way on both levels (the building's
+    // outline, in both pieces) is, with ids of their own: joined. Nothing else moves.
+    const auto snap = merge::consolidate_nodes(merged_result);
+    CHECK(snap.merged == 34);
+    CHECK(snap.inserted == 0);
+    CHECK(snap.refused == 0);
+    const auto merged = load(merged_result.document, "merged.osm");
+    auto linked_doc = merged->document;
+    const auto links = merge::link_floors(linked_doc, merged->graph);
+    CHECK(links.added.size() == 4);
+    const auto linked = load(linked_doc, "linked.osm");
+    const planning::Planner before(campus->graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    const planning::Planner after(linked->graph, planning::make_cost_model(*planning::builtin_profile("pedestrian")));
+    const std::vector<std::pair<model::LocalPoint, model::LocalPoint>> queries{
+        {{2, 2}, {58, 10}}, {{5, 10}, {40, 2}}, {{30, 5}, {8, 3}}};
+    for (const auto& [from, to] : queries) {
+        const auto a = before.plan({from.x, from.y, 1}, {to.x, to.y, 2});
+        const auto b = after.plan({from.x, from.y, 1}, {to.x, to.y, 2});
+        REQUIRE(a.found);
+        REQUIRE(b.found);
+        CHECK(std::abs(a.length_m - b.length_m) < 1e-3);
+    }
 }

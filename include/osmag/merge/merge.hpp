@@ -120,4 +120,14 @@ BuildingReport add_building(io::Document& document, const model::AreaGraph& grap
 /// comments. Merging the pieces of every level gives the map back. O(elements · log).
 io::Document extract_level(const io::Document& document, double level);
 
+/// A map cut in two along its hierarchy, as two people would draw a building and the rest:
+/// first the areas `tops` (a building's outline, or its floors when the outline is
+/// missing) with all their descendants and the passages with an end among them, then
+/// every other way (those passages included, so both sides keep them). Each piece has
+/// the nodes its ways use, every tagged node and every node no way uses, all relations
+/// and comments; merged, they give the map back. `graph` must describe `document`.
+/// O(elements · log).
+std::pair<io::Document, io::Document> split_subtrees(const io::Document& document, const model::AreaGraph& graph,
+                                                     const std::vector<model::AreaIndex>& tops);
+
 }  // namespace osmag::merge
