@@ -193,3 +193,46 @@ TEST_CASE("the campus's floors as separate files, merged and linked: the same ro
         CHECK(std::abs(a.length_m - b.length_m) < 1e-3);
     }
 }
+
+TEST_CASE("an ordinary OSM extract merged into an osmAG map keeps every element", "[merge][combine]") {
+    const auto campus = load(mapgen::generate_map({}).document, "campus.osm");
+    // A footpath, a bench and a route relation, as an OSM extract has them, with ids the
+    // campus uses for other things.
+    const auto outdoor = model::Map::from_string(R"(<?xml version='1.0' encoding='UTF-8'?>
+<osm version='0.6' generator='JOSM'>
+  <!-- outdoor extract -->
+  <node id='-1' lat='31.1775' lon='121.5895'/>
+  <node id='-2' lat='31.1776' lon='121.5897'/>
+  <node id='-3' lat='31.17755' lon='121.5896'><tag k='amenity' v='bench'/><tag k='x:unknown' v='kept'/></node>
+  <way id='-5'><nd ref='-1'/><nd ref='-2'/><tag k='highway' v='footway'/></way>
+  <relation id='-7'><member type='way' ref='-5' role=''/><member type='node' ref='-3' role='stop'/><tag k='type' v='route'/></relation>
+</osm>
+)", "outdoor.osm");
+    const auto result = merge::merge_documents({{"campus.osm", &campus->document, &campus->graph},
+                                                {"outdoor.osm", &outdoor->document, &outdoor->graph}});
+    const auto& doc = result.document;
+    CHECK(doc.nodes.size() == campus->document.nodes.size() + 3);
+    CHECK(doc.ways.size() == campus->document.ways.size() + 1);
+    CHECK(doc.relations.size() == campus->document.relations.size() + 1);
+    CHECK(result.report.renumbered_nodes == 3);
+    CHECK(result.report.renumbered_ways == 1);
+    const io::Way& path = doc.ways.back();
+    REQUIRE(path.tag("highway"));
+    REQUIRE(path.nodes.size() == 2);
+    CHECK(path.id != -5);
+    CHECK(doc.find_node(path.nodes[0])->lat == 31.1775);
+    CHECK(doc.find_node(path.nodes[1])->lon == 121.5897);
+    const io::Relation& route = doc.relations.back();
+    REQUIRE(route.members.size() == 2);
+    CHECK(route.members[0].ref == path.id);
+    const io::Node* bench = doc.find_node(route.members[1].ref);
+    REQUIRE(bench);
+    CHECK(route.members[1].role == "stop");
+    REQUIRE(bench->tag("x:unknown"));
+    CHECK(*bench->tag("x:unknown") == "kept");
+    CHECK(bench->lat == 31.17755);
+    // The merged map is the campus with the extract beside it: its areas unchanged.
+    const auto merged = load(doc, "merged.osm");
+    CHECK(merged->graph.areas().size() == campus->graph.areas().size());
+    CHECK(findings(*merged) == findings(*campus));
+}
