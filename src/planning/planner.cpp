@@ -7,6 +7,7 @@
 
 #include "planner_core.hpp"
 #include "query.hpp"
+#include "table.hpp"
 
 namespace osmag::planning {
 
@@ -102,6 +103,11 @@ std::optional<double> Planner::passage_to_passage(PassageIndex from, PassageInde
 PlanResult Planner::plan(const PlacePoint& start, const PlacePoint& goal, SearchMode mode) const {
     const SearchStateLease state;
     return plan_route(*impl_, *state, start, goal, mode);
+}
+
+CostTable Planner::table(const std::vector<PlacePoint>& sources, const std::vector<PlacePoint>& destinations,
+                         unsigned threads) const {
+    return cost_table(*impl_, sources, destinations, threads);
 }
 
 void Planner::block_passage(PassageIndex passage) {

@@ -234,4 +234,16 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
     return problems;
 }
 
+planning::PlacePoint random_place(const model::AreaGraph& graph, const planning::Planner& planner, std::mt19937& random) {
+    for (;;) {
+        const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
+        if (area.polygon.size() < 3 || area.levels.empty()) continue;
+        const auto u = area.polygon[random() % area.polygon.size()];
+        const auto v = area.polygon[random() % area.polygon.size()];
+        const planning::PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
+        if (planner.locate(p).found) return p;
+    }
+}
+
+
 }  // namespace osmag::test

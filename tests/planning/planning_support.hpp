@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,11 @@ private:
     std::vector<std::string> ways_;
     long long next_node_ = -2, next_way_ = -1000;
 };
+
+/// A random place: a random vertex of a random leaf pulled 30% towards another of its
+/// vertices, kept when the planner locates it. Precondition: the map has a leaf the
+/// planner locates such points in.
+planning::PlacePoint random_place(const model::AreaGraph& graph, const planning::Planner& planner, std::mt19937& random);
 
 /// Problems of a returned path: each leg must lie in the closed polygon of a free-space
 /// leaf (exact visibility tests), consecutive legs must meet at a point of the passage

@@ -53,19 +53,6 @@ std::string queries_path(const std::string& map_path) {
     return map_path.substr(0, map_path.size() - 4) + ".queries.csv";
 }
 
-/// A random place: a random vertex of a random leaf pulled 30% towards another of its
-/// vertices, kept when the planner locates it.
-PlacePoint random_place(const model::AreaGraph& graph, const planning::Planner& planner, std::mt19937& random) {
-    for (;;) {
-        const auto& area = graph.area(graph.leaves()[random() % graph.leaves().size()]);
-        if (area.polygon.size() < 3 || area.levels.empty()) continue;
-        const auto u = area.polygon[random() % area.polygon.size()];
-        const auto v = area.polygon[random() % area.polygon.size()];
-        const PlacePoint p{u.x + 0.3 * (v.x - u.x), u.y + 0.3 * (v.y - u.y), area.levels.lowest()};
-        if (planner.locate(p).found) return p;
-    }
-}
-
 }  // namespace
 
 TEST_CASE("real map: the 22 reference queries", "[planning][real]") {
@@ -247,8 +234,8 @@ TEST_CASE("real map: landmarks and skipped dead-end doors change no cost, only t
     std::mt19937 random(5);
     std::size_t expanded_plain = 0, expanded_alt = 0, routes = 0;
     for (int q = 0; q < 200; ++q) {
-        const auto s = random_place(graph, reference, random);
-        const auto g = random_place(graph, reference, random);
+        const auto s = test::random_place(graph, reference, random);
+        const auto g = test::random_place(graph, reference, random);
         const auto want = reference.plan(s, g, planning::SearchMode::flat);
         const auto got = planner.plan(s, g, planning::SearchMode::flat);
         REQUIRE(want.found == got.found);
@@ -275,8 +262,8 @@ TEST_CASE("real map: lazy joins and the funnel agree with measured joins and the
     std::mt19937 random(17);
     std::size_t routes = 0, shorter = 0, by_funnel = 0, refined = 0;
     for (int q = 0; q < 400; ++q) {
-        const auto s = random_place(graph, planner, random);
-        const auto g = random_place(graph, planner, random);
+        const auto s = test::random_place(graph, planner, random);
+        const auto g = test::random_place(graph, planner, random);
         const auto want = reference.plan(s, g);
         const auto got = planner.plan(s, g);
         REQUIRE(want.found == got.found);

@@ -102,6 +102,27 @@ struct PlanResult {
 
 enum class SearchMode { hierarchical, flat };
 
+/// One entry of a cost table (Planner::table): what plan() between the two points finds,
+/// without the path.
+struct TableCell {
+    bool found = false;
+    std::string reason = reason::no_route;  ///< a code of planning::reason
+    double cost = 0.0;      ///< equals PlanResult::cost
+    /// Through the passages' crossing points (PlanResult::unrefined_length_m; the refined
+    /// route plan() returns is at most this long), vertical distance included.
+    double length_m = 0.0;
+    double time_s = 0.0;    ///< of that path: the model's segment and passage times
+};
+
+/// Costs from every source to every destination (Planner::table).
+struct CostTable {
+    std::vector<LocatedPoint> sources, destinations;  ///< where each point was found
+    std::vector<TableCell> cells;                      ///< row-major: source × destination
+    const TableCell& at(std::size_t source, std::size_t destination) const {
+        return cells.at(source * destinations.size() + destination);
+    }
+};
+
 struct PlannerOptions {
     /// Precompute the hierarchy (costs between the boundary passages of every non-leaf).
     bool hierarchy = true;
@@ -179,6 +200,14 @@ public:
     /// parallel, without a lock (see "Thread safety" above).
     PlanResult plan(const PlacePoint& start, const PlacePoint& goal,
                     SearchMode mode = SearchMode::hierarchical) const;
+
+    /// Many-to-many: one Dijkstra over the passage graph per source, the destinations'
+    /// joins measured once (not sources × destinations queries). Each cell's cost equals
+    /// plan()'s between the two points (to rounding: sums in another order). `threads`
+    /// sources are searched at once (0: std::thread::hardware_concurrency()); the result
+    /// does not depend on it. O(S · (P log P + E) + (S + D) · join).
+    CostTable table(const std::vector<PlacePoint>& sources, const std::vector<PlacePoint>& destinations,
+                    unsigned threads = 1) const;
 
     /// The cost from the crossing point of passage `from` to that of `to` (the penalties of
     /// every passage after `from` included), or nullopt when `to` cannot be reached.
