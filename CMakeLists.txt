@@ -62,7 +62,7 @@ endif()
 # linking only the modules to its left: core → io (no CGAL) → model → geojson → render;
 # model → geometry → {validation (which writes GeoJSON too), passages, costs, generation};
 # costs → planning; geometry → merge (Eigen). osmag::osmag is all of them.
-set(OSMAG_MODULES core io model geojson render geometry validation passages costs planning generation merge)
+set(OSMAG_MODULES core io model geojson render geometry validation passages costs planning generation merge interop)
 set(OSMAG_DEPS_core)
 set(OSMAG_DEPS_io osmag_core)
 set(OSMAG_DEPS_model osmag_io)
@@ -74,6 +74,7 @@ set(OSMAG_DEPS_costs osmag_geometry)
 set(OSMAG_DEPS_planning osmag_costs)
 set(OSMAG_DEPS_generation osmag_geometry)
 set(OSMAG_DEPS_merge osmag_passages)
+set(OSMAG_DEPS_interop osmag_planning osmag_geojson)
 set(OSMAG_DEPS_render osmag_geojson)
 set(OSMAG_MODULE_TARGETS)
 foreach(module IN LISTS OSMAG_MODULES)

@@ -28,6 +28,8 @@ set(OSMAG_TEST_EXTRA_cli osmag osmag_mapgen)
 set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_planning osmag_mapgen)
 # The alignment and linking tests use the generated campus (and plan on it: test-only).
 set(OSMAG_TEST_EXTRA_merge osmag_mapgen osmag_planning osmag_validation)
+# The interop tests read the generated campus.
+set(OSMAG_TEST_EXTRA_interop osmag_mapgen)
 set(OSMAG_TEST_SOURCES_cli
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/building_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planning/planning_support.cpp)
@@ -36,7 +38,7 @@ set(OSMAG_TEST_SOURCES_cli
 # link only that module (and what it depends on), so each module builds and tests on its
 # own; every test that runs build/bin/osmag is in tests/cli. A test case that skips (its
 # real map or tool is absent, support.hpp) exits with 77: ctest reports it as skipped.
-foreach(module core io model geojson render geometry validation passages costs planning generation merge cli)
+foreach(module core io model geojson render geometry validation passages costs planning generation merge interop cli)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT test_sources)
     continue()

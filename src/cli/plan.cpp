@@ -1,5 +1,7 @@
 // osmag plan: routes between two points (or many, from a CSV file) for a robot profile.
 #include <array>
+#include <atomic>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -11,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "ordered_batch.hpp"
+#include "osmag/interop/places_csv.hpp"
 #include "osmag/geojson/geojson.hpp"
 #include "osmag/planning/planner.hpp"
 #include "osmag/planning/profile.hpp"
@@ -29,6 +33,8 @@ struct PlanOptions {
     bool json = false;
     bool geojson = false;
     bool no_refine = false;
+    bool no_path = false;
+    unsigned threads = 0;
 };
 
 const char* refinement_name(planning::Refinement refinement) {
@@ -40,7 +46,32 @@ const char* refinement_name(planning::Refinement refinement) {
     return "none";
 }
 
-nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& graph) {
+// The path as JSON text, written directly: a batch's lines spend most of their time on
+// it through nlohmann::json (one object per point). Numbers in the shortest form that
+// reads back the same (std::to_chars), as nlohmann::json writes them.
+std::string path_json(const std::vector<planning::PathPoint>& path) {
+    std::string out = "[";
+    char buffer[32];
+    const auto number = [&](double v) {
+        if (!std::isfinite(v)) return out.append("null"), void();
+        const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+        out.append(buffer, ec == std::errc() ? end : buffer);
+    };
+    for (std::size_t k = 0; k < path.size(); ++k) {
+        out += k ? ",{\"level\":" : "{\"level\":";
+        number(path[k].level);
+        out += ",\"x\":";
+        number(path[k].x);
+        out += ",\"y\":";
+        number(path[k].y);
+        out += ",\"z\":";
+        number(path[k].z);
+        out += '}';
+    }
+    return out + ']';
+}
+
+nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& graph, bool with_path = true) {
     nlohmann::json j;
     j["found"] = r.found;
     j["reason"] = r.reason;
@@ -63,9 +94,11 @@ nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& gr
     j["area_names"] = area_names;
     j["passages"] = passages;
     j["passage_names"] = passage_names;
-    auto path = nlohmann::json::array();
-    for (const auto& p : r.path) path.push_back({{"x", p.x}, {"y", p.y}, {"z", p.z}, {"level", p.level}});
-    j["path"] = path;
+    if (with_path) {
+        auto path = nlohmann::json::array();
+        for (const auto& p : r.path) path.push_back({{"x", p.x}, {"y", p.y}, {"z", p.z}, {"level", p.level}});
+        j["path"] = path;
+    }
     const auto end = [&](const planning::LocatedPoint& l) {
         nlohmann::json e;
         e["area"] = l.found ? nlohmann::json(planning::area_ref(graph, l.area)) : nlohmann::json(nullptr);
@@ -126,91 +159,36 @@ std::string to_text(const planning::PlanResult& r, const model::AreaGraph& graph
     return o.str();
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-    std::vector<std::string> fields;
-    std::string field;
-    bool quoted = false;
-    for (std::size_t k = 0; k < line.size(); ++k) {
-        const char c = line[k];
-        if (quoted) {
-            if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') field += '"', ++k;
-            else if (c == '"') quoted = false;
-            else field += c;
-        } else if (c == '"') {
-            quoted = true;
-        } else if (c == ',') {
-            fields.push_back(field);
-            field.clear();
-        } else if (c != '\r') {
-            field += c;
-        }
-    }
-    fields.push_back(field);
-    return fields;
-}
-
+// --queries: the rows planned on --threads threads, one JSON object a line in input order,
+// written as each block completes.
 int run_queries(const PlanOptions& options, const model::Map& map, const planning::Planner& planner,
                 planning::SearchMode mode) {
-    std::ifstream in(options.queries);
-    if (!in) {
-        std::cerr << "osmag plan: cannot read " << options.queries << '\n';
+    std::vector<interop::PlaceRow> rows;
+    try {
+        rows = interop::read_places_csv(options.queries, map.graph.frame(), {"start_", "goal_"});
+    } catch (const interop::PlacesError& e) {
+        std::cerr << "osmag plan: " << e.what() << '\n';
         return exit_fatal;
     }
-    std::string line;
-    if (!std::getline(in, line)) {
-        std::cerr << "osmag plan: " << options.queries << " is empty\n";
-        return exit_fatal;
-    }
-    const auto header = split_csv_line(line);
-    std::map<std::string, std::size_t> column;
-    for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
-    const bool local = column.count("start_x") && column.count("start_y");
-    const bool geo = column.count("start_lat") && column.count("start_lon");
-    const std::vector<std::string> needed =
-        local ? std::vector<std::string>{"start_x", "start_y", "start_level", "goal_x", "goal_y", "goal_level"}
-              : std::vector<std::string>{"start_lat", "start_lon", "start_level", "goal_lat", "goal_lon", "goal_level"};
-    for (const auto& name : needed) {
-        if (!column.count(name) || (!local && !geo)) {
-            std::cerr << "osmag plan: " << options.queries << ": missing column " << name << '\n';
-            return exit_fatal;
-        }
-    }
-    std::ostringstream out;
-    bool all_found = true;
-    int row = 1;
-    while (std::getline(in, line)) {
-        ++row;
-        if (line.empty() || line == "\r") continue;
-        const auto fields = split_csv_line(line);
-        // The same rules as --from / --to (parse_place): finite numbers, latitude and
-        // longitude in range; an error names the line and the column.
-        std::array<std::array<double, 3>, 2> places{};
-        std::size_t k = 0;
-        try {
-            for (; k < 6; ++k) {
-                const std::size_t c = column[needed[k]];
-                if (c >= fields.size()) throw std::invalid_argument("missing");
-                places[k / 3][k % 3] = parse_place_number(fields[c]);
-                if (k % 3 == 2) places[k / 3] = place_from_numbers(places[k / 3], map.graph, !local);
-            }
-        } catch (const std::invalid_argument& e) {
-            const std::string what = e.what();
-            // A range error is about the latitude or the longitude of the place just read.
-            const std::size_t named = what.rfind("longitude", 0) == 0 ? k - 1 : what.rfind("latitude", 0) == 0 ? k - 2 : k;
-            std::cerr << "osmag plan: " << options.queries << ':' << row << ": column " << needed[named] << ": "
-                      << what << '\n';
-            return exit_fatal;
-        }
-        const planning::PlacePoint start{places[0][0], places[0][1], places[0][2]};
-        const planning::PlacePoint goal{places[1][0], places[1][1], places[1][2]};
-        const auto result = planner.plan(start, goal, mode);
-        all_found = all_found && result.found;
-        nlohmann::json j;
-        if (column.count("id") && column["id"] < fields.size()) j["id"] = fields[column["id"]];
-        j.update(options.geojson ? to_geojson(result, map.graph) : to_json(result, map.graph));
-        out << j.dump() << '\n';
-    }
-    write_output(options.output, out.str());
+    std::atomic<bool> all_found{true};
+    const auto work = [&](std::size_t k) {
+        const auto& row = rows[k];
+        auto result = planner.plan(row.places[0], row.places[1], mode);
+        if (!result.found) all_found = false;
+        if (options.no_path) result.path.clear();
+        auto j = options.geojson ? to_geojson(result, map.graph) : to_json(result, map.graph, false);
+        if (!row.id.empty()) j["id"] = row.id;
+        std::string line = j.dump();
+        if (!options.geojson && !options.no_path) line.insert(line.size() - 1, ",\"path\":" + path_json(result.path));
+        return line + '\n';
+    };
+    const bool to_stdout = options.output.path.empty() || options.output.path == "-";
+    std::string file;
+    run_ordered(rows.size(), thread_count(options.threads), work, [&](const std::string& block) {
+        if (to_stdout) std::cout << block << std::flush;
+        else file += block;
+    });
+    if (!to_stdout) write_output(options.output, file);
     return all_found ? exit_ok : exit_data_problem;
 }
 
@@ -276,7 +254,9 @@ const Registrar registrar{
                        "built-in profile (pedestrian, wheeled, legged) or a profile JSON file")
             ->capture_default_str();
         app.add_option("--avoid", options->avoid, "block these areas / passages (way/-179125, osmAG:id, way id, name; one element each)");
-        app.add_option("--queries", options->queries, "CSV of queries; one JSON object per line");
+        app.add_option("--queries", options->queries, "CSV of queries; one JSON object per line, in input order");
+        app.add_option("--threads", options->threads, "with --queries: threads to plan on (default 0: all cores)");
+        app.add_flag("--no-path", options->no_path, "with --queries: leave the path out (costs, lengths, areas only)");
         app.add_flag("--flat", options->flat, "flat search (no hierarchy)");
         app.add_flag("--no-refine", options->no_refine, "keep the crossing points at the passages' midpoints");
         auto* json = app.add_flag("--json", options->json, "machine-readable output");

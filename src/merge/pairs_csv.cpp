@@ -1,39 +1,14 @@
 // The pairs file of `osmag align`: a header naming the columns, then one pair a line.
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
-#include <sstream>
 
+#include "osmag/io/csv.hpp"
 #include "osmag/merge/align.hpp"
 
 namespace osmag::merge {
 namespace {
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-    return s;
-}
-
-std::vector<std::string_view> fields(std::string_view line) {
-    std::vector<std::string_view> out;
-    for (;;) {
-        const auto comma = line.find(',');
-        out.push_back(trim(line.substr(0, comma)));
-        if (comma == std::string_view::npos) return out;
-        line.remove_prefix(comma + 1);
-    }
-}
-
-std::optional<double> number(std::string_view text) {
-    double value = 0;
-    const auto* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
-    return value;
-}
 
 // Where the four coordinates are: b_x, b_y, a_x, a_y (or the lat/lon names), by header.
 struct Columns {
@@ -43,7 +18,7 @@ struct Columns {
 };
 
 Columns parse_header(std::string_view line, const std::string& where) {
-    const auto names = fields(line);
+    const auto names = io::split_csv_line(line);
     const auto find = [&](std::string_view name) -> std::optional<std::size_t> {
         for (std::size_t k = 0; k < names.size(); ++k)
             if (names[k] == name) return k;
@@ -67,13 +42,13 @@ Columns parse_header(std::string_view line, const std::string& where) {
 
 PointPair parse_pair(std::string_view line, const Columns& c, const std::string& where, const model::LocalFrame& b_frame,
                      const model::LocalFrame& a_frame) {
-    const auto values = fields(line);
+    const auto values = io::split_csv_line(line);
     if (values.size() != c.count)
         throw AlignError(where + ": " + std::to_string(values.size()) + " fields, the header has " + std::to_string(c.count));
     std::array<double, 4> v{};
     for (std::size_t k = 0; k < 4; ++k) {
-        const auto parsed = number(values[c.index[k]]);
-        if (!parsed) throw AlignError(where + ": '" + std::string(values[c.index[k]]) + "' is not a finite number");
+        const auto parsed = io::parse_finite(values[c.index[k]]);
+        if (!parsed) throw AlignError(where + ": '" + values[c.index[k]] + "' is not a finite number");
         v[k] = *parsed;
     }
     PointPair pair;
@@ -98,13 +73,12 @@ std::vector<PointPair> parse_pairs_csv(std::string_view text, const std::string&
         throw AlignError(name + ": " + std::to_string(text.size()) + " bytes; the limit is " + std::to_string(limits.max_bytes));
     std::optional<Columns> columns;
     std::vector<PointPair> pairs;
-    int line_number = 0;
-    while (!text.empty()) {
-        const auto end = text.find('\n');
-        const std::string_view line = trim(text.substr(0, end));
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
-        ++line_number;
-        if (line.empty() || line.front() == '#') continue;
+    io::LineReader lines(text);
+    while (const auto next = lines.next()) {
+        const auto first = next->find_first_not_of(" \t");
+        if (first == std::string_view::npos || (*next)[first] == '#') continue;
+        const std::string_view line = *next;
+        const int line_number = lines.number();
         const std::string where = name + ":" + std::to_string(line_number);
         if (!columns) {
             columns = parse_header(line, where);

@@ -126,6 +126,28 @@ TEST_CASE("osmag plan --queries on the real map's reference queries", "[planning
     CHECK(found == 20);
 }
 
+TEST_CASE("osmag plan --queries on 1 or 2 threads: the same lines in input order; --no-path", "[planning][cli][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const std::string queries = path.substr(0, path.size() - 4) + ".queries.csv";
+    const auto one = test::run_cli({"plan", path, "--queries", queries, "--threads", "1"});
+    const auto two = test::run_cli({"plan", path, "--queries", queries, "--threads", "2"});
+    CHECK(one.out == two.out);
+    const auto bare = test::run_cli({"plan", path, "--queries", queries, "--threads", "2", "--no-path"});
+    std::istringstream full_lines(one.out), bare_lines(bare.out);
+    std::string full, short_line;
+    std::size_t rows = 0;
+    while (std::getline(full_lines, full) && std::getline(bare_lines, short_line)) {
+        auto a = nlohmann::json::parse(full);
+        const auto b = nlohmann::json::parse(short_line);
+        ++rows;
+        CHECK(a["id"] == std::to_string(rows));  // input order
+        CHECK_FALSE(b.contains("path"));
+        a.erase("path");
+        CHECK(a == b);
+    }
+    CHECK(rows == 22);
+}
+
 TEST_CASE("osmag plan --queries reads places as --from does, naming the line and column of a bad one",
           "[planning][cli]") {
     const auto map = write_building();

@@ -152,6 +152,30 @@ void BM_PlanRealMap(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanRealMap)->Arg(1)->Arg(0)->ArgName("refine")->Unit(benchmark::kMillisecond)->Iterations(1);
 
+/// A 100 × 100 cost table on the real map (target ≤ 30 ms, issue #17), on 1 and 2
+/// threads; `one_by_one_ms`: the same 10,000 cells as plan() queries, once.
+void BM_Table100x100RealMap(benchmark::State& state) {
+    if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");
+    const auto map = load(real_map_path());
+    osmag::planning::Planner planner(map->graph, pedestrian());
+    const auto sources = random_points(planner, 100, 21), destinations = random_points(planner, 100, 22);
+    const auto threads = static_cast<unsigned>(state.range(0));
+    std::size_t found = 0;
+    for (auto _ : state) {
+        const auto table = planner.table(sources, destinations, threads);
+        found = 0;
+        for (const auto& cell : table.cells) found += cell.found;
+    }
+    state.counters["found"] = static_cast<double>(found);
+    if (threads != 1) return;
+    const auto started = std::chrono::steady_clock::now();
+    for (const auto& s : sources)
+        for (const auto& d : destinations) benchmark::DoNotOptimize(planner.plan(s, d).cost);
+    state.counters["one_by_one_ms"] =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+}
+BENCHMARK(BM_Table100x100RealMap)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond);
+
 /// Passage to passage on the real map (the search alone, no point location or joining).
 void BM_PassageToPassageRealMap(benchmark::State& state) {
     if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");

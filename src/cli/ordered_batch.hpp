@@ -1,0 +1,22 @@
+// Batches of independent jobs on several threads whose outputs are written in input order
+// as they complete (plan --queries, table): a block of jobs at a time, so that output
+// streams and memory stays bounded.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace osmag::cli {
+
+/// Threads to use for `--threads N`: N, or all cores for 0.
+unsigned thread_count(unsigned requested);
+
+/// Runs work(i) for i in [0, count) on `threads` threads, `block` jobs at a time; after
+/// each block, emit() gets the block's outputs concatenated in input order. work must be
+/// safe to call concurrently; emit runs on the calling thread. An exception thrown by a
+/// job is rethrown here after the block's threads have ended.
+void run_ordered(std::size_t count, unsigned threads, const std::function<std::string(std::size_t)>& work,
+                 const std::function<void(const std::string&)>& emit, std::size_t block = 4096);
+
+}  // namespace osmag::cli
