@@ -39,7 +39,7 @@ if ((seconds > 0)); then
   mkdir -p "$logs"
   # One harness per core at a time (2 on the CI machine): 6 × 60 s in 3 minutes.
   parallel=$(nproc)
-  targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs)
+  targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs fuzz_places)
   failed=0
   for ((first = 0; first < ${#targets[@]}; first += parallel)); do
     pids=()

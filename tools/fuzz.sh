@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness for a while:   tools/fuzz.sh TARGET SECONDS [libFuzzer args…]
-#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs
+#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs | fuzz_places
 # tools/fuzz.sh --prepare builds all six and the seeds (then OSMAG_FUZZ_PREPARED=1 runs).
 # Builds the harnesses with clang (-fsanitize=fuzzer,address,undefined) into build-fuzz/
 # when needed, makes a seed corpus from the real maps (../shared/data/real, if present),
@@ -16,7 +16,7 @@
 # Reproduce a finding: build-fuzz/bin/TARGET FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs)
+targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs fuzz_places)
 if [ "${1:-}" = "--prepare" ]; then
   target=--prepare
 elif (($# >= 2)); then
@@ -24,7 +24,7 @@ elif (($# >= 2)); then
   seconds=$2
   shift 2
   case "$target" in
-    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs) ;;
+    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs | fuzz_places) ;;
     *) echo "fuzz.sh: unknown target '$target' (${targets[*]})" >&2; exit 2 ;;
   esac
 else
@@ -90,6 +90,7 @@ done
 "$build_dir/bin/osmag-generate" grid --buildings 2 --floors 1 --rooms 2 -o "$seeds/generated_grid_2_1_2.osm" >/dev/null 2>&1
 grid_seeds
 pairs_seeds
+places_seeds
 }
 
 # fuzz_pairs' seeds: pairs files of both kinds, with comments, extra columns and a wrong pair.
@@ -99,6 +100,15 @@ mkdir -p "$seeds-pairs"
 printf 'b_x,b_y,a_x,a_y\n0,0,10,5\n4,0,13.46,7\n0,3,8.5,7.6\n' >"$seeds-pairs/metres.csv"
 printf '# survey\nnote,b_lat,b_lon,a_lat,a_lon\ndoor,31.0001,121.0001,-33.9,151.2\npillar,31.0002,121,-33.9001,151.2001\n' >"$seeds-pairs/latlon.csv"
 printf 'a_y, a_x ,b_y,b_x\n1,2,3,4\n5,6,7,8\n9,10,11,12\n100,0,0,100\n' >"$seeds-pairs/reordered.csv"
+}
+
+# fuzz_places' seeds: points and query tables, local and WGS84, with ids, quotes, comments.
+places_seeds() {
+rm -rf "$seeds-places"
+mkdir -p "$seeds-places"
+printf 'id,x,y,level\na,1,1,1\nb,6,2,1\n"c, d",-3,2,1\n' >"$seeds-places/points.csv"
+printf '# ids\nid,lat,lon,level\np,31.00001,121.00002,1\nq,31.00002,121.00006,1\n' >"$seeds-places/latlon.csv"
+printf 'id,start_x,start_y,start_level,goal_lat,goal_lon,goal_level\n1,1,1,1,31.00002,121.00006,1\n' >"$seeds-places/queries.csv"
 }
 
 # fuzz_grid's seeds: map_server YAML, 48×48 crops of the Nav2 PGMs (P5), and small P2,
@@ -165,15 +175,17 @@ mkdir -p "$corpus" "$findings"
 max_len=(-max_len=131072)
 case "$target" in
   fuzz_validate | fuzz_plan) max_len=(-max_len=65536) ;;
-  fuzz_grid | fuzz_pairs) max_len=(-max_len=16384) ;;
+  fuzz_grid | fuzz_pairs | fuzz_places) max_len=(-max_len=16384) ;;
 esac
 target_seeds=$seeds
 [ "$target" = fuzz_grid ] && target_seeds=$seeds-grid
 [ "$target" = fuzz_pairs ] && target_seeds=$seeds-pairs
+[ "$target" = fuzz_places ] && target_seeds=$seeds-places
 set +e
 dict=(-dict=tools/fuzz/osmag.dict)
 [ "$target" = fuzz_grid ] && dict=()
 [ "$target" = fuzz_pairs ] && dict=()
+[ "$target" = fuzz_places ] && dict=()
 "$build_dir/bin/$target" "$corpus" "$target_seeds" "${dict[@]}" \
   -max_total_time="$seconds" -timeout="${OSMAG_FUZZ_TIMEOUT:-1}" -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$findings/" "${max_len[@]}" "$@"
