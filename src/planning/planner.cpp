@@ -110,6 +110,24 @@ CostTable Planner::table(const std::vector<PlacePoint>& sources, const std::vect
     return cost_table(*impl_, sources, destinations, threads);
 }
 
+RouteGraph Planner::route_graph() const {
+    const auto& g = impl_->passages;
+    RouteGraph out;
+    std::vector<char> used(g.crossing.size(), 0);
+    for (PassageIndex p = 0; p + 1 < g.edge_begin.size(); ++p) {
+        if (!g.passage_open(p)) continue;
+        for (std::uint32_t e = g.edge_begin[p]; e < g.edge_begin[p + 1]; ++e) {
+            const PassageEdge& edge = g.edges[e];
+            if (g.blocked[edge.area] || !g.passage_open(edge.to)) continue;
+            out.edges.push_back({p, edge.to, edge.area, edge.cost, *g.table[edge.area]->cost(edge.i, edge.j), edge.i, edge.j});
+            used[p] = used[edge.to] = 1;
+        }
+    }
+    for (PassageIndex p = 0; p < used.size(); ++p)
+        if (used[p]) out.nodes.push_back({p, g.crossing[p], g.level[p], g.z[p]});
+    return out;
+}
+
 void Planner::block_passage(PassageIndex passage) {
     auto& passages = impl_->passages;
     if (passages.passage_blocked.at(passage)) return;

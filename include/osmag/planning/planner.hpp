@@ -114,6 +114,27 @@ struct TableCell {
     double time_s = 0.0;    ///< of that path: the model's segment and passage times
 };
 
+/// The passage graph as the search uses it (Planner::route_graph): a directed edge per
+/// pair of open passages of a usable leaf that the robot can travel between, and a node,
+/// at its crossing point, per passage an edge starts or ends at.
+struct RouteGraph {
+    struct Node {
+        PassageIndex passage = model::no_index;
+        LocalPoint crossing;  ///< the passage's crossing point (its midpoint, rounded)
+        double level = 0.0, z = 0.0;
+    };
+    struct Edge {
+        PassageIndex from = model::no_index, to = model::no_index;
+        AreaIndex area = model::no_index;
+        double cost = 0.0;      ///< the segment's cost in `area` plus the penalty of `to`
+        double length_m = 0.0;  ///< of the shortest path inside the area (horizontal)
+        /// Positions of the two passages in the area's cost table (TraversalCosts::path).
+        std::size_t from_position = 0, to_position = 0;
+    };
+    std::vector<Node> nodes;  ///< in passage order
+    std::vector<Edge> edges;  ///< grouped by `from`, in node order
+};
+
 /// Costs from every source to every destination (Planner::table).
 struct CostTable {
     std::vector<LocatedPoint> sources, destinations;  ///< where each point was found
@@ -208,6 +229,10 @@ public:
     /// does not depend on it. O(S · (P log P + E) + (S + D) · join).
     CostTable table(const std::vector<PlacePoint>& sources, const std::vector<PlacePoint>& destinations,
                     unsigned threads = 1) const;
+
+    /// The passage graph now (blocked areas and passages left out): a shortest path over
+    /// its edges from passage a's node to b's costs passage_to_passage(a, b). O(P + E).
+    RouteGraph route_graph() const;
 
     /// The cost from the crossing point of passage `from` to that of `to` (the penalties of
     /// every passage after `from` included), or nullopt when `to` cannot be reached.
