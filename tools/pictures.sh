@@ -8,6 +8,7 @@
 #   generate-depot.png   Nav2's depot map segmented (when ../shared/data/grids is there)
 #   merge-floors.png     the campus's two floors generated apart, merged under one
 #                        building, their stairs marked, linked, and a route between them
+#   nav2-route-graph.svg the campus's floor 1 with its Nav2 route graph (osmag export)
 # Usage: tools/pictures.sh   (after building; OSMAG=path/to/osmag and OSMAG_REAL_DATA=folder
 # of the real maps override the defaults build/bin/osmag and ../shared/data/real)
 set -euo pipefail
@@ -45,6 +46,9 @@ tree.write(sys.argv[1], encoding="UTF-8", xml_declaration=True)
 PY
 "$osmag" link-floors "$scratch/merged.osm" -o "$scratch/linked.osm"
 "$osmag" render "$scratch/linked.osm" --from 2,2,1 --to 5,10,2 --width 1600 -O -o "$out/merge-floors.png"
+"$osmag" export data/campus.osm --geojson --level 1 --leaves -o "$scratch/areas.geojson"
+"$osmag" export data/campus.osm --nav2-route-graph --crs wgs84 --level 1 -o "$scratch/graph.geojson"
+python3 tools/nav2_graph_picture.py "$scratch/areas.geojson" "$scratch/graph.geojson" "$out/nav2-route-graph.svg"
 depot=${OSMAG_GRID_DATA:-../shared/data/grids}/depot.yaml
 if [ -f "$depot" ]; then
   "$osmag" generate "$depot" --origin 31.178,121.59 -o "$scratch/depot.osm"
