@@ -2,18 +2,26 @@
 #include "area_cells.hpp"
 
 #include <optional>
+#include <unordered_map>
 #include <utility>
 
 namespace osmag::planning {
 
-std::size_t AreaCells::build(const PassageGraph& passages) {
+std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, std::size_t* reused) {
     passages_ = &passages;
     const auto& graph = *passages.graph;
     const std::size_t na = graph.areas().size();
     tables_.clear();
     tables_.resize(na);
     crossing_cell_.assign(na, {});
+    inputs_.assign(na, {});
+    way_ids_.assign(na, 0);
+    if (reused) *reused = 0;
     if (passages.model->radius_m() != 0.0) return 0;
+    std::unordered_map<io::ElementId, AreaIndex> before;
+    if (previous)
+        for (AreaIndex a = 0; a < previous->tables_.size(); ++a)
+            if (previous->tables_[a]) before.emplace(previous->way_ids_[a], a);
     std::size_t built = 0;
     for (AreaIndex area = 0; area < na; ++area) {
         const auto* table = passages.table[area];
@@ -24,7 +32,16 @@ std::size_t AreaCells::build(const PassageGraph& passages) {
         std::vector<LocalPoint> keep;
         for (const PassageIndex p : table->passages)
             for (const auto& point : graph.passage(p).points) keep.push_back(point);
-        auto cells = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
+        std::vector<LocalPoint> input = polygon->ring();
+        input.insert(input.end(), keep.begin(), keep.end());
+        std::unique_ptr<geometry::ConvexCells> cells;
+        const auto old = before.find(graph.area(area).way_id);
+        if (old != before.end() && previous->inputs_[old->second] == input) {
+            cells = std::move(previous->tables_[old->second]);
+            if (reused) ++*reused;
+        } else {
+            cells = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
+        }
         if (!cells->valid()) continue;
         auto& cells_of_sites = crossing_cell_[area];
         cells_of_sites.assign(table->size(), -1);
@@ -33,6 +50,8 @@ std::size_t AreaCells::build(const PassageGraph& passages) {
             if (const auto c = cells->locate(table->crossing_sites[i])) cells_of_sites[i] = static_cast<std::int32_t>(*c);
         }
         tables_[area] = std::move(cells);
+        inputs_[area] = std::move(input);
+        way_ids_[area] = graph.area(area).way_id;
         ++built;
     }
     return built;

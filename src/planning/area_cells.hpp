@@ -20,7 +20,11 @@ public:
     /// The cells of every free-space leaf whose free space is one simple polygon (the
     /// passages' nodes kept as vertices, so that a door is one edge) when the model's
     /// robot is a point; none otherwise. Returns the number of leaves with cells.
-    std::size_t build(const PassageGraph& passages);
+    std::size_t build(const PassageGraph& passages) { return build(passages, nullptr); }
+    /// The same, taking the cells of an area from `previous` (the cells of the map before
+    /// an edit: Planner::update) when the same way has the same free space and passage
+    /// points there; they are moved out of it. `reused` counts those.
+    std::size_t build(const PassageGraph& passages, AreaCells* previous, std::size_t* reused = nullptr);
 
     /// The cells of `area`, or nullptr when it has none.
     const geometry::ConvexCells* cells(AreaIndex area) const {
@@ -40,6 +44,10 @@ private:
     const PassageGraph* passages_ = nullptr;
     std::vector<std::unique_ptr<geometry::ConvexCells>> tables_;  // per area
     std::vector<std::vector<std::int32_t>> crossing_cell_;        // per area and passage position; -1: none
+    // What each area's cells were cut from (ring, then the points kept), and its way: the
+    // key under which Planner::update reuses them.
+    std::vector<std::vector<LocalPoint>> inputs_;
+    std::vector<io::ElementId> way_ids_;
 };
 
 }  // namespace osmag::planning

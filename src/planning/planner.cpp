@@ -46,6 +46,39 @@ void PlannerCore::build(bool compute_costs) {
     stats.cells_ms = elapsed_ms(t0);
 }
 
+std::size_t PlannerCore::update(const model::AreaGraph& next) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<io::ElementId> blocked_areas, blocked_passages;
+    for (AreaIndex a = 0; a < passages.blocked.size(); ++a)
+        if (passages.blocked[a]) blocked_areas.push_back(graph->area(a).way_id);
+    for (PassageIndex p = 0; p < passages.passage_blocked.size(); ++p)
+        if (passages.passage_blocked[p]) blocked_passages.push_back(graph->passage(p).way_id);
+    graph = &next;
+    costs::CostOptions cost_options;
+    cost_options.radius = model->radius_m();
+    cost_options.store_paths_max_passages = options.store_paths_max_passages;
+    stats.updated_cost_areas = costs.update(next, cost_options);
+    AreaCells previous = std::move(cells);
+    passages.prepare(next, costs, *model);
+    locator.build(passages);
+    diagnostics = passages.report_passages();
+    build_graph();
+    build_hierarchy();
+    std::size_t reused = 0;
+    stats.cell_areas = cells.build(passages, &previous, &reused);
+    stats.updated_cell_areas = stats.cell_areas - reused;
+    for (const auto id : blocked_areas)
+        if (const auto a = next.find_area_by_way(id)) passages.blocked[*a] = 1, passages.mark_dirty(*a, 1);
+    for (const auto id : blocked_passages)
+        if (const auto p = next.find_passage_by_way(id)) {
+            passages.passage_blocked[*p] = 1;
+            for (AreaIndex side : {next.passage(*p).from.target, next.passage(*p).to.target})
+                if (side != none) passages.mark_dirty(side, 1);
+        }
+    stats.update_ms = elapsed_ms(t0);
+    return stats.updated_cost_areas;
+}
+
 void PlannerCore::build_graph() {
     passages.evaluate_model();
     passages.build_edges(stats);
@@ -178,6 +211,8 @@ void Planner::unblock_all() {
     for (AreaIndex a = 0; a < impl_->passages.blocked.size(); ++a) unblock_area(a);
     for (PassageIndex p = 0; p < impl_->passages.passage_blocked.size(); ++p) unblock_passage(p);
 }
+
+std::size_t Planner::update(const model::AreaGraph& graph) { return impl_->update(graph); }
 
 void Planner::refresh_costs() {
     impl_->build_graph();

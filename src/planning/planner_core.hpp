@@ -38,6 +38,8 @@ struct PlannerCore {
     /// passage graph's costs, components, dead ends and landmarks; then the hierarchy
     /// (when PlannerOptions::hierarchy).
     void build_graph();
+    /// Planner::update.
+    std::size_t update(const model::AreaGraph& next);
     void build_hierarchy();
 
     /// Whether a query in `mode` uses the hierarchy.

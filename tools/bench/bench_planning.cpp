@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -175,6 +176,37 @@ void BM_Table100x100RealMap(benchmark::State& state) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 }
 BENCHMARK(BM_Table100x100RealMap)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond);
+
+/// A live edit on the real map (target ≤ 2 ms, issue #17): one vertex of one room moved
+/// by a millimetre, the area graph rebuilt from the edited document (`graph_ms`), then
+/// Planner::update (the time measured); `recosted`: areas whose costs were computed anew.
+void BM_PlannerUpdateOneAreaRealMap(benchmark::State& state) {
+    if (!std::filesystem::exists(real_map_path())) return state.SkipWithError("real map not found");
+    const auto map = load(real_map_path());
+    osmag::planning::Planner planner(map->graph, pedestrian());
+    // Two versions of the document that differ in one vertex of the first leaf with a
+    // vertex no passage uses; the planner moves between them.
+    std::array<osmag::io::Document, 2> documents{map->document, map->document};
+    const auto& leaf = map->graph.area(map->graph.leaves().front());
+    for (auto& node : documents[1].nodes)
+        if (node.id == leaf.node_ids[1]) node.lat += 1e-8;
+    std::array<osmag::Diagnostics, 2> diagnostics;
+    std::vector<osmag::model::AreaGraph> graphs;
+    double graph_ms = 0;
+    for (std::size_t k = 0; k < 2; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        graphs.push_back(osmag::model::AreaGraph::build(documents[k], diagnostics[k]));
+        graph_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::size_t turn = 1, recosted = 0;
+    for (auto _ : state) {
+        recosted = planner.update(graphs[turn]);
+        turn = 1 - turn;
+    }
+    state.counters["graph_ms"] = graph_ms;
+    state.counters["recosted"] = static_cast<double>(recosted);
+}
+BENCHMARK(BM_PlannerUpdateOneAreaRealMap)->Unit(benchmark::kMillisecond);
 
 /// Passage to passage on the real map (the search alone, no point location or joining).
 void BM_PassageToPassageRealMap(benchmark::State& state) {

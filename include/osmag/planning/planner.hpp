@@ -184,6 +184,10 @@ struct PlannerStats {
     std::size_t boundary_pairs = 0;      ///< entries of those tables
     std::size_t cell_areas = 0;  ///< leaves cut into convex cells (joins and refinement)
     double costs_ms = 0.0, graph_ms = 0.0, hierarchy_ms = 0.0, cells_ms = 0.0;
+    /// Of the last Planner::update: areas whose costs / cells were computed anew, the
+    /// total time.
+    std::size_t updated_cost_areas = 0, updated_cell_areas = 0;
+    double update_ms = 0.0;
 };
 
 /// Thread safety: the const member functions (locate, plan, passage_to_passage and the
@@ -252,6 +256,16 @@ public:
     bool block(const std::string& reference);
     bool unblock(const std::string& reference);
     void unblock_all();
+    /// The map changed (an area's polygon or tags, a passage added, removed or moved, an
+    /// area added or removed): the planner moves to `graph`, built from the edited
+    /// document (it must outlive the planner; the old graph may go once this returns).
+    /// Only areas whose content changed get new traversal costs and convex cells (the
+    /// others' are reused: same way, same polygon, passages and options); the passage
+    /// graph, landmarks, hierarchy and point index are rebuilt, which needs no geometry.
+    /// Blocked areas and passages stay blocked when their ways still exist. Every result
+    /// afterwards equals that of a planner built on `graph`. Returns the number of areas
+    /// re-costed. Not concurrent with queries.
+    std::size_t update(const model::AreaGraph& graph);
     /// Re-evaluates the cost model for every area and passage (after the robot code
     /// changed its mind) and rebuilds the hierarchy. O(precompute). Not concurrent with
     /// queries.
