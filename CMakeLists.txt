@@ -38,6 +38,7 @@ pkg_check_modules(OSMAG_RENDER_DEPS REQUIRED IMPORTED_TARGET librsvg-2.0 cairo l
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 # One source for the version: project(VERSION) → include/osmag/version.hpp in the build
 # tree (installed with the headers; target osmag::version, part of osmag::osmag),
@@ -61,9 +62,9 @@ endif()
 # One static library per module (include/osmag/<module> mirrored in src/<module>), each
 # linking only the modules to its left: core → io (no CGAL) → model → geojson → render;
 # model → geometry → {validation (which writes GeoJSON too), passages, costs, generation};
-# costs → planning; geometry → merge (Eigen). osmag::osmag is all of them.
+# costs → planning; passages → merge (Eigen); planning → interop. osmag::osmag is all of them.
 set(OSMAG_MODULES core io model geojson render geometry validation passages costs planning generation merge interop)
-set(OSMAG_DEPS_core)
+set(OSMAG_DEPS_core Threads::Threads)
 set(OSMAG_DEPS_io osmag_core)
 set(OSMAG_DEPS_model osmag_io)
 set(OSMAG_DEPS_geojson osmag_model)

@@ -28,6 +28,8 @@ set(OSMAG_TEST_EXTRA_cli osmag osmag_mapgen)
 set(OSMAG_TEST_EXTRA_generation osmag_validation osmag_planning osmag_mapgen)
 # The alignment and linking tests use the generated campus (and plan on it: test-only).
 set(OSMAG_TEST_EXTRA_merge osmag_mapgen osmag_planning osmag_validation)
+# The costs tests compare threads on the generated campus.
+set(OSMAG_TEST_EXTRA_costs osmag_mapgen)
 # The interop tests read the generated campus.
 set(OSMAG_TEST_EXTRA_interop osmag_mapgen)
 set(OSMAG_TEST_SOURCES_cli

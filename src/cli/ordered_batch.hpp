@@ -9,9 +9,6 @@
 
 namespace osmag::cli {
 
-/// Threads to use for `--threads N`: N, or all cores for 0.
-unsigned thread_count(unsigned requested);
-
 /// Runs work(i) for i in [0, count) on `threads` threads, `block` jobs at a time; after
 /// each block, emit() gets the block's outputs concatenated in input order. work must be
 /// safe to call concurrently; emit runs on the calling thread. An exception thrown by a

@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "ordered_batch.hpp"
+#include "osmag/core/parallel.hpp"
 #include "osmag/interop/places_csv.hpp"
 #include "osmag/geojson/geojson.hpp"
 #include "osmag/planning/planner.hpp"

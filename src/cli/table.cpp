@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "ordered_batch.hpp"
+#include "osmag/core/parallel.hpp"
 #include "osmag/interop/places_csv.hpp"
 #include "osmag/planning/planner.hpp"
 #include "osmag/planning/profile.hpp"

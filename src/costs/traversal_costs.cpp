@@ -1,5 +1,7 @@
 #include "osmag/costs/traversal_costs.hpp"
 
+#include "osmag/core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -391,6 +393,16 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
     results.clear();
     by_area.clear();
     stats = {};
+    // The areas' keys and cached results first, then the missing ones on the threads
+    // (independent of each other), then the views in area order: the same result on any
+    // number of threads.
+    struct Slot {
+        const model::Area* area;
+        Key key;
+        std::shared_ptr<const AreaResult> result;
+    };
+    std::vector<Slot> slots;
+    std::vector<std::size_t> missing;
     for (const auto& area : graph.areas()) {
         if (!area.is_leaf() || !model::is_free_space(area.type)) continue;
         Key key = key_of(graph, area, new_options);
@@ -400,12 +412,17 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
             const auto found = cache.find(key);
             if (found != cache.end()) result = found->second;
         }
-        if (result) {
-            ++stats.reused;
-        } else {
-            result = compute_area(graph, area, new_options);
-            ++stats.recomputed;
-        }
+        if (!result) missing.push_back(slots.size());
+        slots.push_back({&area, std::move(key), std::move(result)});
+    }
+    parallel_for(missing.size(), new_options.threads, [&](std::size_t k) {
+        Slot& slot = slots[missing[k]];
+        slot.result = compute_area(graph, *slot.area, new_options);
+    });
+    stats.recomputed = missing.size();
+    stats.reused = slots.size() - missing.size();
+    for (auto& [area_pointer, key, result] : slots) {
+        const model::Area& area = *area_pointer;
         AreaCosts view = result->costs;
         view.area = area.index;            // indices may differ in a new graph
         view.passages = unique_passages(area);

@@ -1,16 +1,17 @@
 // Convex cells per free-space leaf, and paths inside one leaf.
 #include "area_cells.hpp"
 
+#include "osmag/core/parallel.hpp"
+
 #include <optional>
 #include <unordered_map>
 #include <utility>
 
 namespace osmag::planning {
 
-std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, std::size_t* reused) {
+std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, std::size_t* reused, unsigned threads) {
     passages_ = &passages;
-    const auto& graph = *passages.graph;
-    const std::size_t na = graph.areas().size();
+    const std::size_t na = passages.graph->areas().size();
     tables_.clear();
     tables_.resize(na);
     crossing_cell_.assign(na, {});
@@ -18,43 +19,65 @@ std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, 
     way_ids_.assign(na, 0);
     if (reused) *reused = 0;
     if (passages.model->radius_m() != 0.0) return 0;
-    std::unordered_map<io::ElementId, AreaIndex> before;
-    if (previous)
+    // Which earlier cells each area may take: those of its way, claimed once (a way id
+    // the map repeats gets them for its first area only).
+    std::vector<AreaIndex> source(na, model::no_index);
+    if (previous) {
+        std::unordered_map<io::ElementId, AreaIndex> before;
         for (AreaIndex a = 0; a < previous->tables_.size(); ++a)
             if (previous->tables_[a]) before.emplace(previous->way_ids_[a], a);
+        for (AreaIndex area = 0; area < na; ++area) {
+            const auto old = before.find(passages.graph->area(area).way_id);
+            if (old == before.end()) continue;
+            source[area] = old->second;
+            before.erase(old);
+        }
+    }
+    // Areas are independent and each writes its own slots: the same cells on any number
+    // of threads.
+    std::vector<char> taken(na, 0);
+    parallel_for(na, threads, [&](std::size_t area) {
+        taken[area] = build_area(static_cast<AreaIndex>(area), previous, source[area]);
+    });
     std::size_t built = 0;
     for (AreaIndex area = 0; area < na; ++area) {
-        const auto* table = passages.table[area];
-        if (!table) continue;
-        const auto* polygon = passages.costs->free_space(area);
-        if (!polygon || !polygon->valid() || !polygon->is_simple()) continue;
-        // The passages' nodes stay vertices, so that a door is one edge.
-        std::vector<LocalPoint> keep;
-        for (const PassageIndex p : table->passages)
-            for (const auto& point : graph.passage(p).points) keep.push_back(point);
-        std::vector<LocalPoint> input = polygon->ring();
-        input.insert(input.end(), keep.begin(), keep.end());
-        std::unique_ptr<geometry::ConvexCells> cells;
-        const auto old = before.find(graph.area(area).way_id);
-        if (old != before.end() && previous->inputs_[old->second] == input) {
-            cells = std::move(previous->tables_[old->second]);
-            if (reused) ++*reused;
-        } else {
-            cells = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
-        }
-        if (!cells->valid()) continue;
-        auto& cells_of_sites = crossing_cell_[area];
-        cells_of_sites.assign(table->size(), -1);
-        for (std::size_t i = 0; i < table->size(); ++i) {
-            if (!table->passage_status[i].empty()) continue;
-            if (const auto c = cells->locate(table->crossing_sites[i])) cells_of_sites[i] = static_cast<std::int32_t>(*c);
-        }
-        tables_[area] = std::move(cells);
-        inputs_[area] = std::move(input);
-        way_ids_[area] = graph.area(area).way_id;
-        ++built;
+        built += tables_[area] != nullptr;
+        if (reused) *reused += taken[area];
     }
     return built;
+}
+
+bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source) {
+    const auto& graph = *passages_->graph;
+    const auto* table = passages_->table[area];
+    if (!table) return false;
+    const auto* polygon = passages_->costs->free_space(area);
+    if (!polygon || !polygon->valid() || !polygon->is_simple()) return false;
+    // The passages' nodes stay vertices, so that a door is one edge.
+    std::vector<LocalPoint> keep;
+    for (const PassageIndex p : table->passages)
+        for (const auto& point : graph.passage(p).points) keep.push_back(point);
+    std::vector<LocalPoint> input = polygon->ring();
+    input.insert(input.end(), keep.begin(), keep.end());
+    std::unique_ptr<geometry::ConvexCells> cells;
+    bool taken = false;
+    if (source != model::no_index && previous->inputs_[source] == input) {
+        cells = std::move(previous->tables_[source]);
+        taken = true;
+    } else {
+        cells = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
+    }
+    if (!cells->valid()) return taken;
+    auto& cells_of_sites = crossing_cell_[area];
+    cells_of_sites.assign(table->size(), -1);
+    for (std::size_t i = 0; i < table->size(); ++i) {
+        if (!table->passage_status[i].empty()) continue;
+        if (const auto c = cells->locate(table->crossing_sites[i])) cells_of_sites[i] = static_cast<std::int32_t>(*c);
+    }
+    tables_[area] = std::move(cells);
+    inputs_[area] = std::move(input);
+    way_ids_[area] = graph.area(area).way_id;
+    return taken;
 }
 
 std::vector<LocalPoint> AreaCells::path(AreaIndex area, const geometry::Site& from, const geometry::Site& to,

@@ -20,11 +20,12 @@ public:
     /// The cells of every free-space leaf whose free space is one simple polygon (the
     /// passages' nodes kept as vertices, so that a door is one edge) when the model's
     /// robot is a point; none otherwise. Returns the number of leaves with cells.
-    std::size_t build(const PassageGraph& passages) { return build(passages, nullptr); }
     /// The same, taking the cells of an area from `previous` (the cells of the map before
     /// an edit: Planner::update) when the same way has the same free space and passage
-    /// points there; they are moved out of it. `reused` counts those.
-    std::size_t build(const PassageGraph& passages, AreaCells* previous, std::size_t* reused = nullptr);
+    /// points there; they are moved out of it. `reused` counts those. Areas are cut on
+    /// `threads` threads (0: every core); the cells do not depend on it.
+    std::size_t build(const PassageGraph& passages, AreaCells* previous = nullptr, std::size_t* reused = nullptr,
+                      unsigned threads = 1);
 
     /// The cells of `area`, or nullptr when it has none.
     const geometry::ConvexCells* cells(AreaIndex area) const {
@@ -41,6 +42,10 @@ public:
                                  std::size_t i = npos, std::size_t j = npos) const;
 
 private:
+    /// One area's cells, taken from previous's area `source` when it was cut from the same
+    /// input (whether they were); source may be no_index.
+    bool build_area(AreaIndex area, AreaCells* previous, AreaIndex source);
+
     const PassageGraph* passages_ = nullptr;
     std::vector<std::unique_ptr<geometry::ConvexCells>> tables_;  // per area
     std::vector<std::vector<std::int32_t>> crossing_cell_;        // per area and passage position; -1: none

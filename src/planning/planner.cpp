@@ -27,6 +27,7 @@ void PlannerCore::build(bool compute_costs) {
         costs::CostOptions cost_options;
         cost_options.radius = model->radius_m();
         cost_options.store_paths_max_passages = options.store_paths_max_passages;
+        cost_options.threads = options.threads;
         costs.compute(*graph, cost_options);
     }
     stats.costs_ms = compute_costs ? elapsed_ms(t0) : 0.0;
@@ -42,7 +43,7 @@ void PlannerCore::build(bool compute_costs) {
     // Convex cells up front (joins and refinement pull strings through them), so that no
     // query pays for them.
     t0 = std::chrono::steady_clock::now();
-    stats.cell_areas = cells.build(passages);
+    stats.cell_areas = cells.build(passages, nullptr, nullptr, options.threads);
     stats.cells_ms = elapsed_ms(t0);
 }
 
@@ -57,6 +58,8 @@ std::size_t PlannerCore::update(const model::AreaGraph& next) {
     costs::CostOptions cost_options;
     cost_options.radius = model->radius_m();
     cost_options.store_paths_max_passages = options.store_paths_max_passages;
+    // An edit changes a few areas: starting threads would cost more than it saves.
+    cost_options.threads = 1;
     stats.updated_cost_areas = costs.update(next, cost_options);
     AreaCells previous = std::move(cells);
     passages.prepare(next, costs, *model);
@@ -65,7 +68,7 @@ std::size_t PlannerCore::update(const model::AreaGraph& next) {
     build_graph();
     build_hierarchy();
     std::size_t reused = 0;
-    stats.cell_areas = cells.build(passages, &previous, &reused);
+    stats.cell_areas = cells.build(passages, &previous, &reused, 1);
     stats.updated_cell_areas = stats.cell_areas - reused;
     for (const auto id : blocked_areas)
         if (const auto a = next.find_area_by_way(id)) passages.blocked[*a] = 1, passages.mark_dirty(*a, 1);

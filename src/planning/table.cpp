@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
-#include <thread>
 
 #include "table.hpp"
 
+#include "osmag/core/parallel.hpp"
 #include "osmag/geometry/polyline.hpp"
 #include "search.hpp"
 
@@ -161,16 +161,8 @@ CostTable cost_table(const PlannerCore& core, const std::vector<PlacePoint>& sou
     for (const auto& p : destinations) to.push_back(builder.end(p, false));
     CostTable out;
     out.cells.resize(sources.size() * destinations.size());
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, sources.size())));
-    const auto rows = [&](std::size_t first, std::size_t step) {
-        for (std::size_t s = first; s < sources.size(); s += step)
-            builder.row(from[s], to, out.cells.data() + s * destinations.size());
-    };
-    std::vector<std::thread> workers;
-    for (unsigned t = 1; t < threads; ++t) workers.emplace_back(rows, t, threads);
-    rows(0, threads);
-    for (auto& w : workers) w.join();
+    parallel_for(sources.size(), thread_count(threads),
+                 [&](std::size_t s) { builder.row(from[s], to, out.cells.data() + s * destinations.size()); });
     for (auto& e : from) out.sources.push_back(std::move(e.located));
     for (auto& e : to) out.destinations.push_back(std::move(e.located));
     return out;

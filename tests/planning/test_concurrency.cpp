@@ -253,3 +253,17 @@ TEST_CASE("concurrency: a query inside a query on one thread (a cost model that 
     CHECK(model->calls > 100);
     CHECK(model->differ == 0);
 }
+
+TEST_CASE("concurrency: a planner built on two threads answers as one built on one", "[planning][real][concurrency]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = test::load_map_file(path);
+    const auto model = planning::make_cost_model(*planning::builtin_profile("pedestrian"));
+    planning::PlannerOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const planning::Planner serial(map->graph, model, one), parallel(map->graph, model, two);
+    CHECK(serial.stats().cell_areas == parallel.stats().cell_areas);
+    CHECK(serial.stats().edges == parallel.stats().edges);
+    const auto queries = random_queries(serial, 300, 29);
+    CHECK(plan_serially(parallel, queries) == plan_serially(serial, queries));
+}

@@ -37,6 +37,9 @@ struct CostOptions {
     /// larger ones (a corridor with hundreds of doors stores n² polylines) TraversalCosts::path
     /// recomputes a pair's polyline when asked. Costs are stored either way.
     std::size_t store_paths_max_passages = std::numeric_limits<std::size_t>::max();
+    /// Areas computed at once (they are independent); 0: every core. The result does not
+    /// depend on it, bit for bit.
+    unsigned threads = 1;
 };
 
 /// Stable codes of why a pair has no cost (also the codes of the area's diagnostics).

@@ -173,6 +173,9 @@ struct PlannerOptions {
     /// Refine by the funnel over the corridor's convex cells; false: by the coordinate
     /// descent that is otherwise only the fallback (a reference for tests).
     bool funnel = true;
+    /// Threads for the per-area precomputation (traversal costs, convex cells), which is
+    /// independent area by area; 0: every core. The planner is the same bit for bit.
+    unsigned threads = 0;
 };
 
 /// Counts and build times (Planner::stats), for the benchmarks and tests.
@@ -264,7 +267,8 @@ public:
     /// graph, landmarks, hierarchy and point index are rebuilt, which needs no geometry.
     /// Blocked areas and passages stay blocked when their ways still exist. Every result
     /// afterwards equals that of a planner built on `graph`. Returns the number of areas
-    /// re-costed. Not concurrent with queries.
+    /// re-costed. Runs on one thread (an edit changes a few areas: starting threads costs
+    /// more than it saves). Not concurrent with queries.
     std::size_t update(const model::AreaGraph& graph);
     /// Re-evaluates the cost model for every area and passage (after the robot code
     /// changed its mind) and rebuilds the hierarchy. O(precompute). Not concurrent with
