@@ -185,9 +185,12 @@ int run_queries(const PlanOptions& options, const model::Map& map, const plannin
     };
     const bool to_stdout = options.output.path.empty() || options.output.path == "-";
     std::string file;
-    run_ordered(rows.size(), thread_count(options.threads), work, [&](const std::string& block) {
-        if (to_stdout) std::cout << block << std::flush;
-        else file += block;
+    run_ordered(rows.size(), options.threads, work, [&](const std::vector<std::string>& lines) {
+        for (const auto& line : lines) {
+            if (to_stdout) std::cout.write(line.data(), static_cast<std::streamsize>(line.size()));
+            else file += line;
+        }
+        if (to_stdout) std::cout.flush();
     });
     if (!to_stdout) write_output(options.output, file);
     return all_found ? exit_ok : exit_data_problem;
