@@ -149,6 +149,7 @@ if(OSMAG_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/tools/fuzz/CMakeLists.tx
   add_subdirectory(tools/fuzz)
 endif()
 
+include(cmake/python.cmake)
 if(OSMAG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
