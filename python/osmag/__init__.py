@@ -1,0 +1,76 @@
+"""osmag: exact-geometry osmAG maps from Python.
+
+Load a map (``osmag.load``), validate it (``Map.validate``), plan routes
+(``osmag.Planner``), compute traversal costs, draw it, turn occupancy grids into maps and
+maps into grids, and merge maps. The work is done by the C++ library in the compiled
+module ``osmag._core``; this package re-exports it. docs/python.md is the guide, the stubs
+(``__init__.pyi``) the reference.
+"""
+
+from ._core import (
+    FREE,
+    OCCUPIED,
+    UNKNOWN,
+    Area,
+    AreaCosts,
+    CostTable,
+    Diagnostic,
+    Error,
+    Frame,
+    GridError,
+    Map,
+    OccupancyGrid,
+    Passage,
+    Planner,
+    ProfileError,
+    RasterizeError,
+    ReadError,
+    RenderError,
+    RootNode,
+    Route,
+    TraversalCosts,
+    WriteError,
+    __version__,
+    builtin_profiles,
+    check_catalog,
+    generate,
+    generate_from_yaml,
+    load,
+    loads,
+    merge,
+    traversal_costs,
+)
+
+__all__ = [
+    "FREE",
+    "OCCUPIED",
+    "UNKNOWN",
+    "Area",
+    "AreaCosts",
+    "CostTable",
+    "Diagnostic",
+    "Error",
+    "Frame",
+    "GridError",
+    "Map",
+    "OccupancyGrid",
+    "Passage",
+    "Planner",
+    "ProfileError",
+    "RasterizeError",
+    "ReadError",
+    "RenderError",
+    "RootNode",
+    "Route",
+    "TraversalCosts",
+    "WriteError",
+    "__version__",
+    "builtin_profiles",
+    "check_catalog",
+    "generate",
+    "generate_from_yaml",
+    "load",
+    "loads",
+    "merge",
+    "traversal_costs",
+]
