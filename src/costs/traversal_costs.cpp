@@ -132,6 +132,35 @@ std::vector<PassageIndex> unique_passages(const model::Area& area) {
 
 }  // namespace
 
+namespace {
+
+const std::string& reason_table(std::size_t k) {
+    static const std::string table[] = {"",
+                                        reason::passage_outside_area,
+                                        reason::passage_degenerate,
+                                        reason::passage_too_narrow,
+                                        reason::passage_blocked,
+                                        reason::degenerate_area,
+                                        reason::offset_failed,
+                                        reason::not_connected};
+    if (k >= std::size(table)) throw std::out_of_range("osmag::costs: no reason numbered " + std::to_string(k));
+    return table[k];
+}
+
+}  // namespace
+
+const std::string& reason_text(std::uint8_t number) { return reason_table(number); }
+
+std::uint8_t reason_number(std::string_view code) {
+    for (std::uint8_t k = 0; k < 8; ++k)
+        if (reason_table(k) == code) return k;
+    throw std::invalid_argument("osmag::costs: '" + std::string(code) + "' is not a reason of costs");
+}
+
+const std::string& AreaCosts::why_unreachable(std::size_t i, std::size_t j) const {
+    return reason_text(reasons.at(i * size() + j));
+}
+
 Key TraversalCosts::Impl::key_of(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options) {
     Key key{bits(options.radius), bits(options.snap_distance), static_cast<std::uint64_t>(area.way_id),
             area.polygon.size()};
@@ -187,10 +216,10 @@ private:
         n_ = c_.passages.size();
         c_.crossing_points.resize(n_);
         c_.passage_status.assign(n_, {});
-        c_.matrix.assign(n_ * n_, std::nullopt);
+        c_.matrix.assign(n_ * n_, std::numeric_limits<double>::infinity());
         store_paths_ = n_ <= options_.store_paths_max_passages;
         if (store_paths_) paths_.assign(n_ * n_, {});
-        c_.reasons.assign(n_ * n_, {});
+        c_.reasons.assign(n_ * n_, 0);
         result_->sites.resize(n_);
         result_->site_planner.assign(n_, -1);
     }
@@ -351,11 +380,12 @@ private:
         for (std::size_t i = 0; i < n_; ++i) {
             for (std::size_t j = 0; j < n_; ++j) {
                 const std::size_t cell = i * n_ + j;
-                if (c_.matrix[cell]) continue;
-                if (!c_.passage_status[i].empty()) c_.reasons[cell] = c_.passage_status[i];
-                else if (!c_.passage_status[j].empty()) c_.reasons[cell] = c_.passage_status[j];
-                else c_.reasons[cell] = reason::not_connected;
-                if (i < j && c_.reasons[cell] == reason::not_connected) {
+                if (!std::isinf(c_.matrix[cell])) continue;
+                const std::string& why = !c_.passage_status[i].empty()   ? c_.passage_status[i]
+                                         : !c_.passage_status[j].empty() ? c_.passage_status[j]
+                                                                         : not_connected_;
+                c_.reasons[cell] = reason_number(why);
+                if (i < j && why == reason::not_connected) {
                     const auto& pi = graph_.passage(c_.passages[i]);
                     const auto& pj = graph_.passage(c_.passages[j]);
                     add_problem(reason::not_connected, Severity::warning,
@@ -367,6 +397,7 @@ private:
         }
     }
 
+    const std::string not_connected_ = reason::not_connected;
     const model::AreaGraph& graph_;
     const model::Area& area_;
     const CostOptions& options_;
@@ -513,7 +544,7 @@ std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std:
     const std::size_t n = c.size();
     if (i >= n || j >= n) throw std::out_of_range("osmag::costs: passage position out of range");
     if (c.paths) return (*c.paths)[i * n + j];
-    if (!c.matrix[i * n + j]) return {};
+    if (std::isinf(c.matrix[i * n + j])) return {};
     const int k = result.site_planner[i];
     const auto found = result.planners[static_cast<std::size_t>(k)].shortest_path(result.sites[i], result.sites[j]);
     return found ? found->points : std::vector<LocalPoint>{};

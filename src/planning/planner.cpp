@@ -26,7 +26,7 @@ void PlannerCore::build(bool compute_costs) {
     if (compute_costs) {
         costs::CostOptions cost_options;
         cost_options.radius = model->radius_m();
-        cost_options.store_paths_max_passages = options.store_paths_max_passages;
+        cost_options.store_paths_max_passages = stored_paths();
         cost_options.threads = options.threads;
         costs.compute(*graph, cost_options);
     }
@@ -57,7 +57,7 @@ std::size_t PlannerCore::update(const model::AreaGraph& next) {
     graph = &next;
     costs::CostOptions cost_options;
     cost_options.radius = model->radius_m();
-    cost_options.store_paths_max_passages = options.store_paths_max_passages;
+    cost_options.store_paths_max_passages = stored_paths();
     // An edit changes a few areas: starting threads would cost more than it saves.
     cost_options.threads = 1;
     stats.updated_cost_areas = costs.update(next, cost_options);

@@ -38,6 +38,9 @@ struct PlannerCore {
     /// passage graph's costs, components, dead ends and landmarks; then the hierarchy
     /// (when PlannerOptions::hierarchy).
     void build_graph();
+    /// CostOptions::store_paths_max_passages: none for a point robot, whose legs are
+    /// pulled through the convex cells.
+    std::size_t stored_paths() const { return model->radius_m() == 0.0 ? 0 : options.store_paths_max_passages; }
     /// Planner::update.
     std::size_t update(const model::AreaGraph& next);
     void build_hierarchy();

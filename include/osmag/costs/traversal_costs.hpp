@@ -5,12 +5,15 @@
 // See docs/costs.md for the crossing-point choice, the radius model and the reasons.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "osmag/core/diagnostic.hpp"
@@ -61,6 +64,12 @@ inline constexpr const char* offset_failed = "costs.offset_failed";
 inline constexpr const char* not_connected = "costs.not_connected";
 }  // namespace reason
 
+/// The code (of `reason`) of a number of AreaCosts::reasons; "" for 0 (reachable).
+/// Throws std::out_of_range for a number that is none.
+const std::string& reason_text(std::uint8_t number);
+/// The number of a code of `reason` (0 for ""). Throws std::invalid_argument for another.
+std::uint8_t reason_number(std::string_view code);
+
 /// The costs of one free-space leaf area. Indices i, j below are positions in `passages`.
 struct AreaCosts {
     AreaIndex area = model::no_index;
@@ -73,25 +82,31 @@ struct AreaCosts {
     std::vector<geometry::Site> crossing_sites;
     /// Empty when the passage can be used; else a reason code.
     std::vector<std::string> passage_status;
-    /// n×n row-major, metres; nullopt where unreachable. Symmetric, 0 on the diagonal of
-    /// usable passages.
-    std::vector<std::optional<double>> matrix;
+    /// n×n row-major, metres; +infinity where unreachable. Symmetric, 0 on the diagonal
+    /// of usable passages. (Plain doubles and one-byte reasons: a corridor with hundreds
+    /// of doors has 10⁵ pairs, and a campus thousands of such corridors.)
+    std::vector<double> matrix;
     /// n×n polylines from crossing point i to crossing point j; empty where unreachable.
     /// Null when the area has more passages than CostOptions::store_paths_max_passages
     /// (TraversalCosts::path computes them then). Shared between copies of the table.
     std::shared_ptr<const std::vector<std::vector<LocalPoint>>> paths;
-    /// n×n; empty where reachable, else a reason code.
-    std::vector<std::string> reasons;
+    /// n×n; 0 where reachable, else the number of the reason (reason_text).
+    std::vector<std::uint8_t> reasons;
     /// What went wrong in this area (codes as in `reason`, plus costs.area_not_simple and
     /// costs.crossing_point_snapped).
     Diagnostics problems;
 
     std::size_t size() const noexcept { return passages.size(); }
-    std::optional<double> cost(std::size_t i, std::size_t j) const { return matrix.at(i * size() + j); }
+    std::optional<double> cost(std::size_t i, std::size_t j) const {
+        const double c = matrix.at(i * size() + j);
+        if (std::isinf(c)) return std::nullopt;
+        return c;
+    }
     bool has_paths() const noexcept { return paths != nullptr; }
     /// The stored polyline. Precondition: has_paths() (else use TraversalCosts::path).
     const std::vector<LocalPoint>& path(std::size_t i, std::size_t j) const { return paths->at(i * size() + j); }
-    const std::string& why_unreachable(std::size_t i, std::size_t j) const { return reasons.at(i * size() + j); }
+    /// Empty where reachable, else a code of `reason`.
+    const std::string& why_unreachable(std::size_t i, std::size_t j) const;
     /// Position of `passage` in `passages`.
     std::optional<std::size_t> position(PassageIndex passage) const noexcept;
 };

@@ -153,8 +153,10 @@ struct PlannerOptions {
     /// inside it: coordinates converted from WGS84 (or rounded midpoints of passages on an
     /// outer wall) miss the boundary by nanometres. 0 disables snapping.
     double snap_distance_m = 1e-4;
-    /// Passed to costs::CostOptions: areas with more passages keep costs only, and the
-    /// polyline of a hop through them is computed when a route uses it (memory on big maps).
+    /// Passed to costs::CostOptions for robots with a radius: areas with more passages keep
+    /// costs only, and the polyline of a hop through them is computed when a route uses it
+    /// (memory on big maps). A point robot's legs come from the convex cells, so its
+    /// planner keeps no polylines at all.
     std::size_t store_paths_max_passages = 64;
     /// Landmarks of the ALT heuristic (costs from each to every passage, precomputed: one
     /// Dijkstra each; 8 × 8 bytes per passage). 0: the Euclidean bound only. Either way the
