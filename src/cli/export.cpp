@@ -63,7 +63,10 @@ int run(const ExportOptions& options) {
             return exit_fatal;
         }
     }
-    if (options.nav2) return run_nav2(options, *map);
+    if (options.nav2) {
+        map->document.drop_source_layout();  // only the graph is read
+        return run_nav2(options, *map);
+    }
     render::GeoJsonExportOptions export_options;
     export_options.level = options.level;
     export_options.leaves_only = options.leaves;

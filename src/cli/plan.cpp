@@ -213,6 +213,7 @@ int run(const PlanOptions& options) {
         return exit_fatal;
     }
     const auto map = load_map(options.map);
+    map->document.drop_source_layout();  // nothing is written back: a third of a big map's document
     planning::PlannerOptions planner_options;
     planner_options.hierarchy = !options.flat;
     planner_options.refine = !options.no_refine;

@@ -116,6 +116,7 @@ int run(const TableOptions& o) {
         return exit_fatal;
     }
     const auto map = load_map(o.map);
+    map->document.drop_source_layout();  // nothing is written back: a third of a big map's document
     std::vector<interop::PlaceRow> rows;
     try {
         rows = interop::read_places_csv(o.points, map->graph.frame(), {""});

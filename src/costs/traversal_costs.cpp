@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -100,10 +101,34 @@ std::string format_metres(double value) {
 /// One area's result, shared between successive compute/update calls.
 struct AreaResult {
     AreaCosts costs;
-    /// Without a radius: the area's polygon. With one: the components of its free space.
+    /// With a radius: the components of the area's free space. Without one the planner
+    /// is the area's polygon, and once the pairs are solved it is dropped (the visibility
+    /// graphs of every area are most of the costs' memory on a big map): `planner()`
+    /// builds it again from `polygon`, once, when a query needs it.
     std::vector<PolygonShortestPaths> planners;
     std::vector<Site> sites;              // per passage
     std::vector<int> site_planner;        // per passage: index into planners, -1 unusable
+    bool rebuild = false;
+    std::vector<LocalPoint> polygon;      // rebuild: the area's polygon as given
+    std::vector<LocalPoint> outline;      // rebuild: the planner's cleaned ring
+    bool outline_simple = false;
+    mutable std::once_flag rebuilt_once;
+    mutable std::optional<PolygonShortestPaths> rebuilt;
+
+    std::size_t planner_count() const noexcept { return rebuild ? 1 : planners.size(); }
+    const PolygonShortestPaths& planner(std::size_t k) const {
+        if (!rebuild) return planners[k];
+        std::call_once(rebuilt_once, [this] { rebuilt.emplace(polygon); });
+        return *rebuilt;
+    }
+    /// Keeps what the outline needs and drops the polygon's planner (radius 0 only).
+    void drop_planner(const std::vector<LocalPoint>& area_polygon) {
+        polygon = area_polygon;
+        outline = planners.front().ring();
+        outline_simple = planners.front().is_simple();
+        planners.clear();
+        rebuild = true;
+    }
 };
 
 struct TraversalCosts::Impl {
@@ -206,6 +231,7 @@ public:
         if (store_paths_) c_.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths_));
         c_.crossing_sites = result_->sites;
         explain_missing_pairs();
+        if (options_.radius == 0 && result_->planners.size() == 1) result_->drop_planner(area_.polygon);
         return result_;
     }
 
@@ -513,9 +539,9 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
     const std::size_t n = result.sites.size();
     std::vector<std::optional<geometry::PolygonPath>> paths(n);
     const Site from = Site::point(point);
-    for (std::size_t k = 0; k < result.planners.size(); ++k) {
+    for (std::size_t k = 0; k < result.planner_count(); ++k) {
         // With one planner, shortest_paths itself answers "outside" with no paths.
-        if (result.planners.size() > 1 && result.planners[k].locate(from) == PointLocation::outside) continue;
+        if (result.planner_count() > 1 && result.planner(k).locate(from) == PointLocation::outside) continue;
         std::vector<std::size_t> members;
         std::vector<Site> targets;
         for (std::size_t i = 0; i < n; ++i) {
@@ -524,7 +550,7 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
                 targets.push_back(result.sites[i]);
             }
         }
-        auto found_paths = result.planners[k].shortest_paths(from, targets);
+        auto found_paths = result.planner(k).shortest_paths(from, targets);
         for (std::size_t m = 0; m < members.size(); ++m) paths[members[m]] = std::move(found_paths[m]);
         break;
     }
@@ -546,14 +572,14 @@ std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std:
     if (c.paths) return (*c.paths)[i * n + j];
     if (std::isinf(c.matrix[i * n + j])) return {};
     const int k = result.site_planner[i];
-    const auto found = result.planners[static_cast<std::size_t>(k)].shortest_path(result.sites[i], result.sites[j]);
+    const auto found = result.planner(static_cast<std::size_t>(k)).shortest_path(result.sites[i], result.sites[j]);
     return found ? found->points : std::vector<LocalPoint>{};
 }
 
 std::optional<geometry::PolygonPath> TraversalCosts::shortest_path(AreaIndex area, const Site& from,
                                                                    const Site& to) const {
     const AreaResult& result = impl_->result_of(area);
-    if (result.planners.size() == 1) return result.planners.front().shortest_path(from, to);
+    if (result.planner_count() == 1) return result.planner(0).shortest_path(from, to);
     for (const auto& planner : result.planners)
         if (planner.locate(from) != PointLocation::outside) return planner.shortest_path(from, to);
     return std::nullopt;
@@ -561,7 +587,14 @@ std::optional<geometry::PolygonPath> TraversalCosts::shortest_path(AreaIndex are
 
 const geometry::PolygonShortestPaths* TraversalCosts::free_space(AreaIndex area) const {
     const AreaResult& result = impl_->result_of(area);
-    return result.planners.size() == 1 ? &result.planners.front() : nullptr;
+    return result.planner_count() == 1 ? &result.planner(0) : nullptr;
+}
+
+std::optional<FreeSpaceOutline> TraversalCosts::free_space_outline(AreaIndex area) const {
+    const AreaResult& result = impl_->result_of(area);
+    if (result.rebuild) return FreeSpaceOutline{&result.outline, result.outline_simple};
+    if (result.planners.size() != 1 || !result.planners.front().valid()) return std::nullopt;
+    return FreeSpaceOutline{&result.planners.front().ring(), result.planners.front().is_simple()};
 }
 
 }  // namespace osmag::costs

@@ -159,4 +159,28 @@ ElementId Document::fresh_id() {
     return next_fresh_id_--;
 }
 
+namespace {
+
+template <class Elements>
+void drop_layout_of(Elements& elements) {
+    for (auto& e : elements) {
+        std::vector<Attribute>().swap(e.attributes);
+        std::vector<ChildSlot>().swap(e.layout);
+        std::vector<Extra>().swap(e.extras);
+        e.closing_text = default_text;
+        e.raw_start_tag = no_raw_tag;
+    }
+}
+
+}  // namespace
+
+void Document::drop_source_layout() {
+    drop_layout_of(nodes);
+    drop_layout_of(ways);
+    drop_layout_of(relations);
+    decltype(layout)().swap(layout);
+    decltype(texts)().swap(texts);
+    decltype(raw_tags)().swap(raw_tags);
+}
+
 }  // namespace osmag::io

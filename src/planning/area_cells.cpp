@@ -51,13 +51,13 @@ bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source
     const auto& graph = *passages_->graph;
     const auto* table = passages_->table[area];
     if (!table) return false;
-    const auto* polygon = passages_->costs->free_space(area);
-    if (!polygon || !polygon->valid() || !polygon->is_simple()) return false;
+    const auto outline = passages_->costs->free_space_outline(area);
+    if (!outline || !outline->simple) return false;
     // The passages' nodes stay vertices, so that a door is one edge.
     std::vector<LocalPoint> keep;
     for (const PassageIndex p : table->passages)
         for (const auto& point : graph.passage(p).points) keep.push_back(point);
-    std::vector<LocalPoint> input = polygon->ring();
+    std::vector<LocalPoint> input = *outline->ring;
     input.insert(input.end(), keep.begin(), keep.end());
     std::unique_ptr<geometry::ConvexCells> cells;
     bool taken = false;
@@ -65,7 +65,7 @@ bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source
         cells = std::move(previous->tables_[source]);
         taken = true;
     } else {
-        cells = std::make_unique<geometry::ConvexCells>(polygon->ring(), keep);
+        cells = std::make_unique<geometry::ConvexCells>(*outline->ring, keep);
     }
     if (!cells->valid()) return taken;
     auto& cells_of_sites = crossing_cell_[area];

@@ -121,6 +121,13 @@ struct CostStats {
     std::size_t reused = 0;            ///< areas taken from the cache by the last update
 };
 
+/// A free-space polygon's ring (cleaned, counter-clockwise; owned by the TraversalCosts)
+/// and whether it is simple.
+struct FreeSpaceOutline {
+    const std::vector<LocalPoint>* ring = nullptr;
+    bool simple = false;
+};
+
 class TraversalCosts {
 public:
     TraversalCosts();
@@ -163,9 +170,15 @@ public:
     std::optional<geometry::PolygonPath> shortest_path(AreaIndex area, const geometry::Site& from,
                                                        const geometry::Site& to) const;
     /// The area's free space when it is one polygon (no radius: the area's polygon), else
-    /// nullptr (with a radius it may fall apart into several). Throws std::out_of_range
-    /// when the area has no table.
+    /// nullptr (with a radius it may fall apart into several). Without a radius its
+    /// visibility graph is dropped once the pairs are solved and built again here, once
+    /// (thread-safe), when first asked for. Throws std::out_of_range when the area has no
+    /// table.
     const geometry::PolygonShortestPaths* free_space(AreaIndex area) const;
+    /// The same polygon's outline, without building its visibility graph again: nullopt
+    /// when free_space would give nullptr or an invalid polygon. Throws std::out_of_range
+    /// when the area has no table.
+    std::optional<FreeSpaceOutline> free_space_outline(AreaIndex area) const;
 
 private:
     struct Impl;

@@ -179,6 +179,14 @@ public:
 
     /// Rebuilds the id → index maps; call after adding or removing elements. O(n).
     void reindex();
+    /// For a document that is only read from now on (`osmag plan`, `table`: the area graph
+    /// is built and nothing is written back): frees what only the lossless writer needs —
+    /// every element's attribute texts, child layout, comments and unknown children, the
+    /// document's layout, texts and unusual start tags — and keeps ids, tags, coordinates,
+    /// nd refs and members. Written afterwards it comes out in JOSM's layout, without
+    /// attributes other than id, lat and lon (root='true' among them: build the graph
+    /// first). A third of a large map's document. O(elements).
+    void drop_source_layout();
     /// First node / way / relation with this id, or nullptr. O(1) after reindex().
     const Node* find_node(ElementId id) const noexcept;
     const Way* find_way(ElementId id) const noexcept;
