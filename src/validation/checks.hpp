@@ -19,13 +19,20 @@ struct AreaShape {
     std::vector<geometry::SelfIntersection> crossings;      ///< edges index ring
 };
 
+/// Every area's ring and its shape problems, prepared once for all checks (on `threads`
+/// threads, 0: every core; the same on any number).
+std::vector<AreaShape> area_shapes(const model::AreaGraph& graph, unsigned threads);
+
+/// What a group of checks reads (the graph, the options, the prepared shapes) and where it
+/// writes: one Context per group, so groups run at once.
 class Context {
 public:
-    Context(const model::AreaGraph& graph, const ValidationOptions& options, Diagnostics& out);
+    Context(const model::AreaGraph& graph, const ValidationOptions& options, const std::vector<AreaShape>& shapes,
+            Diagnostics& out);
 
     const model::AreaGraph& graph;
     const ValidationOptions& options;
-    std::vector<AreaShape> shapes;
+    const std::vector<AreaShape>& shapes;
 
     bool on(const std::string& code) const { return filter_.enabled(code); }
     /// A diagnostic with file and the first element's line filled in.

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "checks.hpp"
+#include "osmag/core/parallel.hpp"
 
 namespace osmag::validation {
 
@@ -108,33 +109,44 @@ const std::vector<CheckInfo>& check_catalog() {
 
 namespace detail {
 
-Context::Context(const model::AreaGraph& g, const ValidationOptions& o, Diagnostics& out)
-    : graph(g), options(o), filter_(o.checks), out_(out) {
-    shapes.resize(graph.areas().size());
-    for (const auto& area : graph.areas()) {
-        AreaShape& shape = shapes[area.index];
-        shape.ring = geometry::without_consecutive_repeats(area.polygon);
-        shape.box = geometry::bounding_box(shape.ring);
-        shape.usable = shape.ring.size() >= 3 && !geometry::all_collinear(shape.ring);
-        if (!shape.usable) continue;
-        shape.spikes = geometry::collinear_spikes(shape.ring);
-        shape.crossings = geometry::self_intersections(shape.ring);
-        // A spike a-b-a repeats a: the edges meeting there touch. The spike explains them,
-        // so they are not listed again as self-intersections.
-        const std::size_t n = shape.ring.size();
-        std::vector<geometry::LocalPoint> spike_points;
-        for (const std::size_t s : shape.spikes)
-            for (const std::size_t v : {(s + n - 1) % n, s, (s + 1) % n}) spike_points.push_back(shape.ring[v]);
-        shape.crossings.erase(
-            std::remove_if(shape.crossings.begin(), shape.crossings.end(),
-                           [&](const geometry::SelfIntersection& hit) {
-                               return !hit.proper && std::find(spike_points.begin(), spike_points.end(), hit.point) !=
-                                                         spike_points.end();
-                           }),
-            shape.crossings.end());
-        shape.simple = shape.spikes.empty() && shape.crossings.empty();
-    }
+namespace {
+
+AreaShape shape_of(const model::Area& area) {
+    AreaShape shape;
+    shape.ring = geometry::without_consecutive_repeats(area.polygon);
+    shape.box = geometry::bounding_box(shape.ring);
+    shape.usable = shape.ring.size() >= 3 && !geometry::all_collinear(shape.ring);
+    if (!shape.usable) return shape;
+    shape.spikes = geometry::collinear_spikes(shape.ring);
+    shape.crossings = geometry::self_intersections(shape.ring);
+    // A spike a-b-a repeats a: the edges meeting there touch. The spike explains them,
+    // so they are not listed again as self-intersections.
+    const std::size_t n = shape.ring.size();
+    std::vector<geometry::LocalPoint> spike_points;
+    for (const std::size_t s : shape.spikes)
+        for (const std::size_t v : {(s + n - 1) % n, s, (s + 1) % n}) spike_points.push_back(shape.ring[v]);
+    shape.crossings.erase(
+        std::remove_if(shape.crossings.begin(), shape.crossings.end(),
+                       [&](const geometry::SelfIntersection& hit) {
+                           return !hit.proper &&
+                                  std::find(spike_points.begin(), spike_points.end(), hit.point) != spike_points.end();
+                       }),
+        shape.crossings.end());
+    shape.simple = shape.spikes.empty() && shape.crossings.empty();
+    return shape;
 }
+
+}  // namespace
+
+std::vector<AreaShape> area_shapes(const model::AreaGraph& graph, unsigned threads) {
+    std::vector<AreaShape> shapes(graph.areas().size());
+    parallel_for(shapes.size(), threads, [&](std::size_t a) { shapes[a] = shape_of(graph.area(a)); });
+    return shapes;
+}
+
+Context::Context(const model::AreaGraph& g, const ValidationOptions& o, const std::vector<AreaShape>& s,
+                 Diagnostics& out)
+    : graph(g), options(o), shapes(s), filter_(o.checks), out_(out) {}
 
 Diagnostic Context::make(std::string code, Severity severity, std::string message, std::vector<std::string> elements,
                          int line) const {
@@ -221,7 +233,8 @@ namespace {
 
 Diagnostics run(const model::AreaGraph& graph, const Diagnostics* load, const ValidationOptions& options) {
     Diagnostics out;
-    detail::Context context(graph, options, out);
+    const auto shapes = detail::area_shapes(graph, options.threads);
+    detail::Context context(graph, options, shapes, out);
     if (load) {
         for (const auto& d : *load) {
             if (context.on(d.code)) out.add(d);
@@ -229,13 +242,23 @@ Diagnostics run(const model::AreaGraph& graph, const Diagnostics* load, const Va
     } else {
         detail::check_load_problems(context);
     }
-    detail::check_areas(context);
-    detail::check_hierarchy(context);
-    detail::check_overlaps(context);
-    detail::check_passages(context);
-    detail::check_levels(context);
-    detail::check_graph(context);
-    detail::check_near_duplicate_nodes(context);
+    // The groups read the graph and the shapes only: they run at once, each into its own
+    // list, joined in this order, so the result is that of one thread.
+    using Group = void (*)(detail::Context&);
+    const Group groups[] = {detail::check_areas,  detail::check_hierarchy, detail::check_overlaps,
+                            detail::check_passages, detail::check_levels, detail::check_graph,
+                            detail::check_near_duplicate_nodes};
+    constexpr std::size_t group_count = sizeof groups / sizeof groups[0];
+    // The slowest groups (hierarchy, overlaps, near-duplicate nodes) start first.
+    constexpr std::size_t start_order[group_count] = {1, 2, 6, 0, 3, 4, 5};
+    std::vector<Diagnostics> found(group_count);
+    parallel_for(group_count, options.threads, [&](std::size_t k) {
+        const std::size_t g = start_order[k];
+        detail::Context group(graph, options, shapes, found[g]);
+        groups[g](group);
+    });
+    for (auto& part : found)
+        for (auto& d : part.items()) out.add(std::move(d));
     auto& items = out.items();
     std::stable_sort(items.begin(), items.end(), [](const Diagnostic& a, const Diagnostic& b) {
         // Unknown lines (0) last; then by line and code.

@@ -36,6 +36,9 @@ struct ValidationOptions {
     bool measure_areas = true;
     /// At most this many self-intersections are listed per area (a count follows).
     std::size_t max_crossings_per_area = 10;
+    /// Threads: the areas' shapes are prepared and the groups of checks run at once (0:
+    /// every core). The diagnostics and their order do not depend on it.
+    unsigned threads = 0;
 };
 
 /// Splits "a,b,-c" into patterns.
