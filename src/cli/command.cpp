@@ -60,6 +60,15 @@ void write_output(const OutputOptions& options, const std::string& content) {
     io::write_text_file_atomically(content, options.path, {options.overwrite});
 }
 
+std::optional<planning::Profile> profile_or_report(const std::string& name, const std::string& command) {
+    try {
+        return planning::resolve_profile(name);
+    } catch (const planning::ProfileError& e) {
+        std::cerr << "osmag " << command << ": " << e.what() << '\n';
+        return std::nullopt;
+    }
+}
+
 std::string format_diagnostic(const Diagnostic& d, const std::string& fallback_file) {
     std::ostringstream s;
     s << (d.file.empty() ? fallback_file : d.file);

@@ -16,6 +16,7 @@
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/model/map.hpp"
+#include "osmag/planning/profile.hpp"
 
 namespace osmag::cli {
 
@@ -73,6 +74,10 @@ std::array<double, 3> place_from_numbers(const std::array<double, 3>& values, co
 /// CLI::ValidationError naming `option`.
 std::array<double, 3> parse_place(const std::string& text, const std::string& option, const model::AreaGraph& graph,
                                   bool latlon);
+
+/// The profile a --profile names (a built-in one or a JSON file), or nullopt after
+/// "osmag COMMAND: what is wrong" on stderr (the caller exits 2).
+std::optional<planning::Profile> profile_or_report(const std::string& name, const std::string& command);
 
 /// "MAP:LINE: severity code: message (way/-1, node/-2)".
 std::string format_diagnostic(const Diagnostic& diagnostic, const std::string& fallback_file);

@@ -29,14 +29,9 @@ struct ExportOptions {
 
 // --nav2-route-graph: the profile's passage graph for Nav2's Route Server.
 int run_nav2(const ExportOptions& options, const model::Map& map) {
-    planning::Profile profile;
-    try {
-        profile = planning::resolve_profile(options.profile);
-    } catch (const planning::ProfileError& e) {
-        std::cerr << "osmag export: " << e.what() << '\n';
-        return exit_fatal;
-    }
-    const planning::Planner planner(map.graph, planning::make_cost_model(profile));
+    const auto profile = profile_or_report(options.profile, "export");
+    if (!profile) return exit_fatal;
+    const planning::Planner planner(map.graph, planning::make_cost_model(*profile));
     interop::Nav2Options nav2;
     nav2.level = options.level;
     nav2.wgs84 = options.crs == "wgs84";

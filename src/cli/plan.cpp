@@ -205,19 +205,14 @@ int run(const PlanOptions& options) {
     } else if (single) {
         throw CLI::ValidationError("plan", "--queries cannot be combined with --from/--to");
     }
-    planning::Profile profile;
-    try {
-        profile = planning::resolve_profile(options.profile);
-    } catch (const planning::ProfileError& e) {
-        std::cerr << "osmag plan: " << e.what() << '\n';
-        return exit_fatal;
-    }
+    const auto profile = profile_or_report(options.profile, "plan");
+    if (!profile) return exit_fatal;
     const auto map = load_map(options.map);
     map->document.drop_source_layout();  // nothing is written back: a third of a big map's document
     planning::PlannerOptions planner_options;
     planner_options.hierarchy = !options.flat;
     planner_options.refine = !options.no_refine;
-    planning::Planner planner(map->graph, planning::make_cost_model(profile), planner_options);
+    planning::Planner planner(map->graph, planning::make_cost_model(*profile), planner_options);
     for (const auto& ref : options.avoid) {
         // One element per --avoid: a name or id shared by several is refused, not guessed.
         const auto matches = map->graph.resolve_element(ref);

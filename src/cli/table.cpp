@@ -108,13 +108,8 @@ std::string to_csv(const std::vector<interop::PlaceRow>& rows, const std::vector
 }
 
 int run(const TableOptions& o) {
-    planning::Profile profile;
-    try {
-        profile = planning::resolve_profile(o.profile);
-    } catch (const planning::ProfileError& e) {
-        std::cerr << "osmag table: " << e.what() << '\n';
-        return exit_fatal;
-    }
+    const auto profile = profile_or_report(o.profile, "table");
+    if (!profile) return exit_fatal;
     const auto map = load_map(o.map);
     map->document.drop_source_layout();  // nothing is written back: a third of a big map's document
     std::vector<interop::PlaceRow> rows;
@@ -127,7 +122,7 @@ int run(const TableOptions& o) {
     if (rows.empty()) throw CLI::ValidationError("--points", o.points + " has no points");
     const auto from = parse_indices(o.sources, rows.size(), "--sources");
     const auto to = parse_indices(o.destinations, rows.size(), "--destinations");
-    const planning::Planner planner(map->graph, planning::make_cost_model(profile));
+    const planning::Planner planner(map->graph, planning::make_cost_model(*profile));
     std::vector<planning::PlacePoint> sources, destinations;
     for (const auto k : from) sources.push_back(rows[k].places[0]);
     for (const auto k : to) destinations.push_back(rows[k].places[0]);

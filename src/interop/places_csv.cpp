@@ -3,8 +3,8 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <optional>
+#include <stdexcept>
 
 #include "osmag/io/csv.hpp"
 
@@ -96,16 +96,14 @@ std::vector<PlaceRow> parse_places_csv(std::string_view text, const std::string&
 
 std::vector<PlaceRow> read_places_csv(const std::string& path, const model::LocalFrame& frame,
                                       const std::vector<std::string>& prefixes, const PlacesLimits& limits) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw PlacesError("cannot read " + path);
-    std::string text;
-    char buffer[65536];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-        text.append(buffer, std::size_t(in.gcount()));
-        if (text.size() > limits.max_bytes)
-            throw PlacesError(path + ": over " + std::to_string(limits.max_bytes) + " bytes; the limit of a places file");
+    std::optional<std::string> text;
+    try {
+        text = io::read_table_file(path, limits.max_bytes);
+    } catch (const std::length_error& e) {
+        throw PlacesError(path + ": " + e.what() + "; the limit of a places file");
     }
-    return parse_places_csv(text, path, frame, prefixes, limits);
+    if (!text) throw PlacesError("cannot read " + path);
+    return parse_places_csv(*text, path, frame, prefixes, limits);
 }
 
 }  // namespace osmag::interop

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <stdexcept>
 
 namespace osmag::io {
 namespace {
@@ -46,6 +48,18 @@ std::optional<double> parse_finite(std::string_view text) {
     const auto [ptr, ec] = std::from_chars(text.data(), end, value);
     if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
     return value;
+}
+
+std::optional<std::string> read_table_file(const std::string& path, std::size_t max_bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string text;
+    char buffer[65536];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        text.append(buffer, std::size_t(in.gcount()));
+        if (text.size() > max_bytes) throw std::length_error("over " + std::to_string(max_bytes) + " bytes");
+    }
+    return text;
 }
 
 std::optional<std::string_view> LineReader::next() {

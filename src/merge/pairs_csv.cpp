@@ -1,8 +1,8 @@
 // The pairs file of `osmag align`: a header naming the columns, then one pair a line.
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <optional>
+#include <stdexcept>
 
 #include "osmag/io/csv.hpp"
 #include "osmag/merge/align.hpp"
@@ -95,16 +95,14 @@ std::vector<PointPair> parse_pairs_csv(std::string_view text, const std::string&
 
 std::vector<PointPair> read_pairs_csv(const std::string& path, const model::LocalFrame& b_frame,
                                       const model::LocalFrame& a_frame, const PairsLimits& limits) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw AlignError(path + ": cannot open the pairs file");
-    std::string text;
-    char buffer[65536];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-        text.append(buffer, std::size_t(in.gcount()));
-        if (text.size() > limits.max_bytes)
-            throw AlignError(path + ": over " + std::to_string(limits.max_bytes) + " bytes; the limit of a pairs file");
+    std::optional<std::string> text;
+    try {
+        text = io::read_table_file(path, limits.max_bytes);
+    } catch (const std::length_error& e) {
+        throw AlignError(path + ": " + e.what() + "; the limit of a pairs file");
     }
-    return parse_pairs_csv(text, path, b_frame, a_frame, limits);
+    if (!text) throw AlignError(path + ": cannot open the pairs file");
+    return parse_pairs_csv(*text, path, b_frame, a_frame, limits);
 }
 
 }  // namespace osmag::merge

@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "bench_support.hpp"
 #include "osmag/io/writer.hpp"
@@ -14,15 +16,23 @@ namespace {
 
 /// ShanghaiTech_merge_2.osm cut into its level-1 and level-2 pieces (each read and built
 /// beforehand), merged into one document.
+/// The real map's level-1 and level-2 pieces, read and built.
+struct RealPieces {
+    std::unique_ptr<osmag::model::Map> one, two;
+    std::vector<osmag::merge::MergeInput> inputs;
+    explicit RealPieces(const osmag::model::Map& map)
+        : one(osmag::model::Map::from_string(osmag::io::write_string(osmag::merge::extract_level(map.document, 1.0)),
+                                             "level1.osm")),
+          two(osmag::model::Map::from_string(osmag::io::write_string(osmag::merge::extract_level(map.document, 2.0)),
+                                             "level2.osm")),
+          inputs{{"level1.osm", &one->document, &one->graph}, {"level2.osm", &two->document, &two->graph}} {}
+};
+
 void BM_MergeRealMapPieces(benchmark::State& state) {
     const auto map = osmag::bench::load_real_map(state);
     if (!map) return;
-    const auto one = osmag::model::Map::from_string(
-        osmag::io::write_string(osmag::merge::extract_level(map->document, 1.0)), "level1.osm");
-    const auto two = osmag::model::Map::from_string(
-        osmag::io::write_string(osmag::merge::extract_level(map->document, 2.0)), "level2.osm");
-    const std::vector<osmag::merge::MergeInput> inputs{{"level1.osm", &one->document, &one->graph},
-                                                       {"level2.osm", &two->document, &two->graph}};
+    const RealPieces pieces(*map);
+    const auto& inputs = pieces.inputs;
     for (auto _ : state) benchmark::DoNotOptimize(osmag::merge::merge_documents(inputs).document.ways.size());
     state.counters["ways"] = static_cast<double>(map->document.ways.size());
 }
@@ -33,12 +43,8 @@ BENCHMARK(BM_MergeRealMapPieces)->Unit(benchmark::kMillisecond);
 void BM_MergeSnapStitchRealMapPieces(benchmark::State& state) {
     const auto map = osmag::bench::load_real_map(state);
     if (!map) return;
-    const auto one = osmag::model::Map::from_string(
-        osmag::io::write_string(osmag::merge::extract_level(map->document, 1.0)), "level1.osm");
-    const auto two = osmag::model::Map::from_string(
-        osmag::io::write_string(osmag::merge::extract_level(map->document, 2.0)), "level2.osm");
-    const std::vector<osmag::merge::MergeInput> inputs{{"level1.osm", &one->document, &one->graph},
-                                                       {"level2.osm", &two->document, &two->graph}};
+    const RealPieces pieces(*map);
+    const auto& inputs = pieces.inputs;
     std::size_t stitched = 0;
     for (auto _ : state) {
         auto result = osmag::merge::merge_documents(inputs);
