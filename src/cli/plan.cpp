@@ -16,6 +16,7 @@
 #include "ordered_batch.hpp"
 #include "osmag/core/parallel.hpp"
 #include "osmag/interop/places_csv.hpp"
+#include "osmag/interop/route_json.hpp"
 #include "osmag/geojson/geojson.hpp"
 #include "osmag/planning/planner.hpp"
 #include "osmag/planning/profile.hpp"
@@ -38,103 +39,10 @@ struct PlanOptions {
     unsigned threads = 0;
 };
 
-const char* refinement_name(planning::Refinement refinement) {
-    switch (refinement) {
-    case planning::Refinement::funnel: return "funnel";
-    case planning::Refinement::descent: return "descent";
-    case planning::Refinement::none: break;
-    }
-    return "none";
-}
-
-// The path as JSON text, written directly: a batch's lines spend most of their time on
-// it through nlohmann::json (one object per point). Numbers in the shortest form that
-// reads back the same (std::to_chars), as nlohmann::json writes them.
-std::string path_json(const std::vector<planning::PathPoint>& path) {
-    std::string out = "[";
-    char buffer[32];
-    const auto number = [&](double v) {
-        if (!std::isfinite(v)) return out.append("null"), void();
-        const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-        out.append(buffer, ec == std::errc() ? end : buffer);
-    };
-    for (std::size_t k = 0; k < path.size(); ++k) {
-        out += k ? ",{\"level\":" : "{\"level\":";
-        number(path[k].level);
-        out += ",\"x\":";
-        number(path[k].x);
-        out += ",\"y\":";
-        number(path[k].y);
-        out += ",\"z\":";
-        number(path[k].z);
-        out += '}';
-    }
-    return out + ']';
-}
-
-nlohmann::json to_json(const planning::PlanResult& r, const model::AreaGraph& graph, bool with_path = true) {
-    nlohmann::json j;
-    j["found"] = r.found;
-    j["reason"] = r.reason;
-    if (!r.message.empty()) j["message"] = r.message;
-    j["length_m"] = r.found ? nlohmann::json(r.length_m) : nlohmann::json(nullptr);
-    j["cost"] = r.found ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
-    j["time_s"] = r.found ? nlohmann::json(r.time_s) : nlohmann::json(nullptr);
-    j["climbed_m"] = r.found ? nlohmann::json(r.climbed_m) : nlohmann::json(nullptr);
-    auto areas = nlohmann::json::array(), area_names = nlohmann::json::array();
-    for (auto a : r.areas) {
-        areas.push_back(planning::area_ref(graph, a));
-        area_names.push_back(graph.area(a).name);
-    }
-    auto passages = nlohmann::json::array(), passage_names = nlohmann::json::array();
-    for (auto p : r.passages) {
-        passages.push_back(planning::passage_ref(graph, p));
-        passage_names.push_back(graph.passage(p).name);
-    }
-    j["areas"] = areas;
-    j["area_names"] = area_names;
-    j["passages"] = passages;
-    j["passage_names"] = passage_names;
-    if (with_path) {
-        auto path = nlohmann::json::array();
-        for (const auto& p : r.path) path.push_back({{"x", p.x}, {"y", p.y}, {"z", p.z}, {"level", p.level}});
-        j["path"] = path;
-    }
-    const auto end = [&](const planning::LocatedPoint& l) {
-        nlohmann::json e;
-        e["area"] = l.found ? nlohmann::json(planning::area_ref(graph, l.area)) : nlohmann::json(nullptr);
-        if (!l.found && l.nearest != model::no_index) {
-            e["nearest_area"] = planning::area_ref(graph, l.nearest);
-            e["nearest_distance_m"] = l.nearest_distance_m;
-        }
-        return e;
-    };
-    j["start"] = end(r.start);
-    j["goal"] = end(r.goal);
-    j["hierarchical"] = r.hierarchical;
-    j["unrefined_length_m"] = r.found ? nlohmann::json(r.unrefined_length_m) : nlohmann::json(nullptr);
-    j["refinement"] = refinement_name(r.refinement);
-    return j;
-}
-
-// The path as a 3D LineString with the plan's fields as properties, and its start and goal
-// as Points; a plan without a path is one feature with null geometry.
-nlohmann::json to_geojson(const planning::PlanResult& r, const model::AreaGraph& graph) {
-    geojson::Writer writer(graph.frame());
-    auto props = to_json(r, graph);
-    props.erase("path");
-    if (r.found && !r.path.empty()) {
-        std::vector<geojson::LocalPoint3> line;
-        line.reserve(r.path.size());
-        for (const auto& p : r.path) line.push_back({p.x, p.y, p.z});
-        writer.add(writer.line_string(line), std::move(props));
-        for (const auto& [role, p] : {std::pair{"start", r.path.front()}, std::pair{"goal", r.path.back()}})
-            writer.add(writer.point(geojson::LocalPoint3{p.x, p.y, p.z}), {{"role", role}, {"level", p.level}});
-    } else {
-        writer.add(nullptr, std::move(props));
-    }
-    return writer.take_collection();
-}
+using interop::path_json;
+using interop::refinement_name;
+using interop::route_geojson;
+using interop::route_json;
 
 std::string to_text(const planning::PlanResult& r, const model::AreaGraph& graph) {
     std::ostringstream o;
@@ -177,7 +85,7 @@ int run_queries(const PlanOptions& options, const model::Map& map, const plannin
         auto result = planner.plan(row.places[0], row.places[1], mode);
         if (!result.found) all_found = false;
         if (options.no_path) result.path.clear();
-        auto j = options.geojson ? to_geojson(result, map.graph) : to_json(result, map.graph, false);
+        auto j = options.geojson ? route_geojson(result, map.graph) : route_json(result, map.graph, false);
         if (!row.id.empty()) j["id"] = row.id;
         std::string line = j.dump();
         if (!options.geojson && !options.no_path) line.insert(line.size() - 1, ",\"path\":" + path_json(result.path));
@@ -235,8 +143,8 @@ int run(const PlanOptions& options) {
     const auto start = point(options.from, options.from_latlon, "--from");
     const auto goal = point(options.to, options.to_latlon, "--to");
     const auto result = planner.plan(start, goal, mode);
-    if (options.geojson) write_output(options.output, geojson::to_text(to_geojson(result, map->graph), 1));
-    else if (options.json) write_output(options.output, to_json(result, map->graph).dump(1) + "\n");
+    if (options.geojson) write_output(options.output, geojson::to_text(route_geojson(result, map->graph), 1));
+    else if (options.json) write_output(options.output, route_json(result, map->graph).dump(1) + "\n");
     else write_output(options.output, to_text(result, map->graph));
     if (!result.found) std::cerr << "osmag plan: " << result.message << '\n';
     return result.found ? exit_ok : exit_data_problem;

@@ -102,25 +102,46 @@ std::string MapBuilder::xml(bool reverse_ways) const {
 
 model::LocalPoint crossing_point(const model::Passage& passage) { return crossing_site(passage.points).approximate(); }
 
-std::vector<std::string> path_problems(const model::AreaGraph& graph, const planning::PlanResult& result,
-                                       const planning::PlacePoint& start, const planning::PlacePoint& goal) {
-    std::vector<std::string> problems;
-    if (!result.found) return problems;
-    const auto near = [](model::LocalPoint p, const planning::PlacePoint& q) {
-        return std::hypot(p.x - q.x, p.y - q.y) <= 1e-4;
-    };
-    if (!near(result.start.point, start)) problems.push_back("the route starts far from the start");
-    if (!near(result.goal.point, goal)) problems.push_back("the route ends far from the goal");
-    if (result.legs.empty()) return {"a found route without legs"};
-    std::map<model::AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons;
-    // A leg's end on a passage: exactly on one of the passage's segments (a point of the
-    // segment given by its two nodes and a parameter, or a double that lies on it), or the
-    // passage's crossing point. Its rounding must be the leg's first / last point.
+namespace {
+
+// The checks of path_problems, leg by leg.
+class PathChecker {
+public:
+    PathChecker(const model::AreaGraph& graph, const planning::PlanResult& result) : graph_(graph), result_(result) {}
+
+    std::vector<std::string> run(const planning::PlacePoint& start, const planning::PlacePoint& goal) {
+        const auto near = [](model::LocalPoint p, const planning::PlacePoint& q) {
+            return std::hypot(p.x - q.x, p.y - q.y) <= 1e-4;
+        };
+        if (!near(result_.start.point, start)) problems_.push_back("the route starts far from the start");
+        if (!near(result_.goal.point, goal)) problems_.push_back("the route ends far from the goal");
+        if (result_.legs.empty()) return {"a found route without legs"};
+        for (std::size_t k = 0; k < result_.legs.size(); ++k) {
+            const auto& leg = result_.legs[k];
+            const auto& area = graph_.area(leg.area);
+            const std::string name = "leg " + std::to_string(k) + " in " + area.ref().str();
+            if (!area.is_leaf() || !model::is_free_space(area.type)) problems_.push_back(name + ": not a free-space leaf");
+            if (leg.points.empty()) {
+                problems_.push_back(name + ": no points");
+                continue;
+            }
+            check_inside(k, name);
+            if (k > 0) check_join(k, name);
+        }
+        return problems_;
+    }
+
+private:
+    const model::AreaGraph& graph_;
+    const planning::PlanResult& result_;
+    std::vector<std::string> problems_;
+    std::map<model::AreaIndex, std::unique_ptr<geometry::PolygonShortestPaths>> polygons_;
+
     // A crossing the costs snapped onto a wall of the area (its midpoint was a few
     // millimetres outside, costs.crossing_point_snapped): exactly on an edge of the ring,
     // within the costs' snap distance of the passage.
-    const auto snapped_onto_wall = [&](const model::Passage& passage, const geometry::Site& site, model::AreaIndex area) {
-        const auto& ring = graph.area(area).polygon;
+    bool snapped_onto_wall(const model::Passage& passage, const geometry::Site& site, model::AreaIndex area) const {
+        const auto& ring = graph_.area(area).polygon;
         bool edge = false;
         for (std::size_t i = 0; i < ring.size() && !edge; ++i) {
             const auto& u = ring[i];
@@ -133,12 +154,16 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
             distance = std::min(distance, geometry::distance_to_segment(passage.points[k - 1], passage.points[k],
                                                                         site.approximate()));
         return distance <= costs::CostOptions{}.snap_distance;
-    };
-    const auto site_on_passage = [&](model::PassageIndex p, const geometry::Site& site, model::LocalPoint point,
-                                     std::size_t leg) {
-        const auto& passage = graph.passage(p);
+    }
+
+    // A leg's end on a passage: exactly on one of the passage's segments (a point of the
+    // segment given by its two nodes and a parameter, or a double that lies on it), or the
+    // passage's crossing point. Its rounding must be the leg's first / last point.
+    geometry::Site site_on_passage(model::PassageIndex p, const geometry::Site& site, model::LocalPoint point,
+                                   std::size_t leg) {
+        const auto& passage = graph_.passage(p);
         if (!(site.approximate() == point))
-            problems.push_back("leg " + std::to_string(leg) + ": its end point is not its exact crossing rounded");
+            problems_.push_back("leg " + std::to_string(leg) + ": its end point is not its exact crossing rounded");
         if (site.is_point()) {
             const model::LocalPoint q = site.approximate();
             if (q == crossing_point(passage)) return crossing_site(passage.points);
@@ -146,8 +171,8 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
             for (std::size_t k = 1; k < passage.points.size(); ++k)
                 on = on || geometry::on_segment(passage.points[k - 1], passage.points[k], q);
             if (!on)
-                problems.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
-                                   " off the passage line");
+                problems_.push_back("leg " + std::to_string(leg) + " meets passage " + passage.ref().str() +
+                                    " off the passage line");
             return geometry::Site::point(q);
         }
         bool on = site.t >= 0.0 && site.t <= 1.0;
@@ -155,37 +180,32 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
         for (std::size_t k = 1; k < passage.points.size(); ++k)
             segment = segment || (site.a == passage.points[k - 1] && site.b == passage.points[k]) ||
                       (site.b == passage.points[k - 1] && site.a == passage.points[k]);
-        if ((!on || !segment) && !snapped_onto_wall(passage, site, result.legs[leg].area)) {
+        if ((!on || !segment) && !snapped_onto_wall(passage, site, result_.legs[leg].area)) {
             std::ostringstream m;
             m.precision(17);
             m << "leg " << leg << " meets passage " << passage.ref().str() << " at a point not on the passage: ("
               << site.a.x << ", " << site.a.y << ") (" << site.b.x << ", " << site.b.y << ") t " << site.t;
             for (const auto& q : passage.points) m << " node (" << q.x << ", " << q.y << ")";
-            problems.push_back(m.str());
+            problems_.push_back(m.str());
         }
         return site;
-    };
-    for (std::size_t k = 0; k < result.legs.size(); ++k) {
-        const auto& leg = result.legs[k];
-        const auto& area = graph.area(leg.area);
-        const std::string name = "leg " + std::to_string(k) + " in " + area.ref().str();
-        if (!area.is_leaf() || !model::is_free_space(area.type)) problems.push_back(name + ": not a free-space leaf");
-        if (leg.points.empty()) {
-            problems.push_back(name + ": no points");
-            continue;
-        }
-        auto& polygon = polygons[leg.area];
-        if (!polygon) polygon = std::make_unique<geometry::PolygonShortestPaths>(area.polygon);
+    }
+
+    // Leg k's points as exact sites, each segment inside the closed polygon of its area.
+    void check_inside(std::size_t k, const std::string& name) {
+        const auto& leg = result_.legs[k];
+        auto& polygon = polygons_[leg.area];
+        if (!polygon) polygon = std::make_unique<geometry::PolygonShortestPaths>(graph_.area(leg.area).polygon);
         std::vector<geometry::Site> sites;
         for (std::size_t i = 0; i < leg.points.size(); ++i) {
             const auto p = leg.points[i];
             if (i == 0 && k == 0) {
-                if (!(p == result.start.point)) problems.push_back(name + ": does not begin at the start");
+                if (!(p == result_.start.point)) problems_.push_back(name + ": does not begin at the start");
                 sites.push_back(geometry::Site::point(p));
             } else if (i == 0) {
                 sites.push_back(site_on_passage(leg.enter, leg.enter_site, p, k));
-            } else if (i + 1 == leg.points.size() && k + 1 == result.legs.size()) {
-                if (!(p == result.goal.point)) problems.push_back(name + ": does not end at the goal");
+            } else if (i + 1 == leg.points.size() && k + 1 == result_.legs.size()) {
+                if (!(p == result_.goal.point)) problems_.push_back(name + ": does not end at the goal");
                 sites.push_back(geometry::Site::point(p));
             } else if (i + 1 == leg.points.size()) {
                 sites.push_back(site_on_passage(leg.exit, leg.exit_site, p, k));
@@ -194,44 +214,54 @@ std::vector<std::string> path_problems(const model::AreaGraph& graph, const plan
             }
         }
         if (sites.size() == 1 && polygon->locate(sites[0]) == geometry::PointLocation::outside)
-            problems.push_back(name + ": its point is outside the area");
+            problems_.push_back(name + ": its point is outside the area");
         for (std::size_t i = 1; i < sites.size(); ++i)
             if (!polygon->visible(sites[i - 1], sites[i])) {
                 const auto a = sites[i - 1].approximate(), b = sites[i].approximate();
-                problems.push_back(name + ": segment " + std::to_string(i) + " of " + std::to_string(sites.size() - 1) +
-                                   " leaves the area: (" + number(a.x) + ", " + number(a.y) + ") to (" + number(b.x) +
-                                   ", " + number(b.y) + ")");
+                problems_.push_back(name + ": segment " + std::to_string(i) + " of " + std::to_string(sites.size() - 1) +
+                                    " leaves the area: (" + number(a.x) + ", " + number(a.y) + ") to (" + number(b.x) +
+                                    ", " + number(b.y) + ")");
             }
-        if (k > 0) {
-            const auto& before = result.legs[k - 1];
-            if (before.exit != leg.enter || leg.enter == model::no_index) {
-                problems.push_back(name + ": is not entered by the passage the previous leg leaves by");
-                continue;
-            }
-            const auto& passage = graph.passage(leg.enter);
-            const bool joins = (passage.from.target == before.area && passage.to.target == leg.area) ||
-                               (passage.to.target == before.area && passage.from.target == leg.area);
-            if (!joins) problems.push_back(name + ": passage " + passage.ref().str() + " does not join the two areas");
-            const auto& a = before.exit_site;
-            const auto& b = leg.enter_site;
-            // The costs may have snapped the crossing onto each area's wall (a passage drawn
-            // a few millimetres off the shared boundary): the route steps across the doorway
-            // between the two, within the snap distance of the passage each.
-            const bool step_across = snapped_onto_wall(passage, a, before.area) || snapped_onto_wall(passage, b, leg.area);
-            const auto gap = std::hypot(before.points.back().x - leg.points.front().x,
-                                        before.points.back().y - leg.points.front().y);
-            if (step_across) {
-                if (!(gap <= 2 * costs::CostOptions{}.snap_distance))
-                    problems.push_back(name + ": steps " + number(gap) + " m across passage " + passage.ref().str());
-                continue;
-            }
-            if (!(before.points.back() == leg.points.front()))
-                problems.push_back(name + ": does not begin where the previous leg ends");
-            if (!(a.a == b.a && a.b == b.b && a.t == b.t) && !(a.is_point() && b.is_point()))
-                problems.push_back(name + ": its exact entry is not the previous leg's exact exit");
-        }
     }
-    return problems;
+
+    // Leg k starts where leg k - 1 ends, through the passage that joins their areas.
+    void check_join(std::size_t k, const std::string& name) {
+        const auto& leg = result_.legs[k];
+        const auto& before = result_.legs[k - 1];
+        if (before.exit != leg.enter || leg.enter == model::no_index) {
+            problems_.push_back(name + ": is not entered by the passage the previous leg leaves by");
+            return;
+        }
+        const auto& passage = graph_.passage(leg.enter);
+        const bool joins = (passage.from.target == before.area && passage.to.target == leg.area) ||
+                           (passage.to.target == before.area && passage.from.target == leg.area);
+        if (!joins) problems_.push_back(name + ": passage " + passage.ref().str() + " does not join the two areas");
+        const auto& a = before.exit_site;
+        const auto& b = leg.enter_site;
+        // The costs may have snapped the crossing onto each area's wall (a passage drawn
+        // a few millimetres off the shared boundary): the route steps across the doorway
+        // between the two, within the snap distance of the passage each.
+        const bool step_across = snapped_onto_wall(passage, a, before.area) || snapped_onto_wall(passage, b, leg.area);
+        const auto gap = std::hypot(before.points.back().x - leg.points.front().x,
+                                    before.points.back().y - leg.points.front().y);
+        if (step_across) {
+            if (!(gap <= 2 * costs::CostOptions{}.snap_distance))
+                problems_.push_back(name + ": steps " + number(gap) + " m across passage " + passage.ref().str());
+            return;
+        }
+        if (!(before.points.back() == leg.points.front()))
+            problems_.push_back(name + ": does not begin where the previous leg ends");
+        if (!(a.a == b.a && a.b == b.b && a.t == b.t) && !(a.is_point() && b.is_point()))
+            problems_.push_back(name + ": its exact entry is not the previous leg's exact exit");
+    }
+};
+
+}  // namespace
+
+std::vector<std::string> path_problems(const model::AreaGraph& graph, const planning::PlanResult& result,
+                                       const planning::PlacePoint& start, const planning::PlacePoint& goal) {
+    if (!result.found) return {};
+    return PathChecker(graph, result).run(start, goal);
 }
 
 planning::PlacePoint random_place(const model::AreaGraph& graph, const planning::Planner& planner, std::mt19937& random) {
