@@ -86,6 +86,17 @@ std::vector<std::size_t> ransac_inliers(const std::vector<PointPair>& pairs, con
     return best;
 }
 
+// Beyond the Earth's circumference a coordinate is not a map's; bounding it keeps the sums
+// of squares in the fit far from overflow (100,000 pairs of 4e7 m sum to about 1e20).
+constexpr double kMaxCoordinateM = 4e7;
+
+void require_finite(const Similarity& t) {
+    if (!std::isfinite(t.rotation) || !std::isfinite(t.scale) || !std::isfinite(t.tx) || !std::isfinite(t.ty) ||
+        !(t.scale > 0))
+        throw AlignError("the fit is numerically degenerate (the points are too close together for their distance "
+                         "from the origin): check the pairs");
+}
+
 }  // namespace
 
 model::LocalPoint Similarity::apply(model::LocalPoint p) const noexcept {
@@ -98,6 +109,10 @@ AlignResult estimate_alignment(const std::vector<PointPair>& pairs, const AlignO
     for (const auto& p : pairs)
         if (!std::isfinite(p.a.x) || !std::isfinite(p.a.y) || !std::isfinite(p.b.x) || !std::isfinite(p.b.y))
             throw AlignError("a pair has a coordinate that is not a finite number");
+    for (const auto& p : pairs)
+        if (std::max({std::abs(p.a.x), std::abs(p.a.y), std::abs(p.b.x), std::abs(p.b.y)}) > kMaxCoordinateM)
+            throw AlignError("a pair has a coordinate more than 40,000 km from its map's origin: not a point of a map "
+                             "(are the columns metres of the local frame?)");
     if (options.robust && !(options.inlier_threshold_m > 0))
         throw AlignError("the inlier threshold must be a positive number of metres");
     std::vector<std::size_t> use(pairs.size());
@@ -122,6 +137,7 @@ AlignResult estimate_alignment(const std::vector<PointPair>& pairs, const AlignO
             result.transform = fit(pairs, use, options.with_scale);
         }
     }
+    require_finite(result.transform);
     result.inliers.assign(pairs.size(), false);
     for (const auto k : use) result.inliers[k] = true;
     double sum2 = 0;

@@ -92,6 +92,14 @@ TEST_CASE("degenerate pairs are clear errors", "[merge][align]") {
     scaled.with_scale = true;
     CHECK_THROWS_WITH(estimate_alignment({{{0, 0}, {3, 3}}, {{1, 0}, {3, 3}}}, scaled),
                       "the points of A all coincide: a scale needs two distinct points");
+    // Found by fuzz_pairs: coordinates this large made the fit's sums of squares overflow
+    // into a NaN rotation.
+    for (const bool with_scale : {false, true}) {
+        AlignOptions huge;
+        huge.with_scale = with_scale;
+        CHECK_THROWS_WITH(estimate_alignment({{{1e200, 0}, {0, 0}}, {{0, 1e200}, {1, 1}}, {{3, 4}, {5, 6}}}, huge),
+                          Catch::Contains("more than 40,000 km from its map's origin"));
+    }
     AlignOptions robust;
     robust.robust = true;
     robust.inlier_threshold_m = 0.1;

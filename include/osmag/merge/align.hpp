@@ -79,7 +79,8 @@ struct AlignResult {
 /// The least-squares transform of B onto A. Preconditions none: throws AlignError for
 /// fewer than 2 pairs, for B points that all coincide (no direction to fix the rotation),
 /// for a similarity whose A points all coincide (scale 0), for a robust fit that finds
-/// fewer than 2 inliers, and for non-finite coordinates. O(n) for the fit, O(min(n², t) ·
+/// fewer than 2 inliers, for non-finite coordinates or any beyond 40,000 km of the origin,
+/// and for a fit that is not finite. O(n) for the fit, O(min(n², t) ·
 /// n) robust.
 AlignResult estimate_alignment(const std::vector<PointPair>& pairs, const AlignOptions& options = {});
 
