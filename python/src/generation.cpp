@@ -87,6 +87,7 @@ generation::GenerateOptions generate_options(const py::dict& kwargs) {
                            : key == "min_wall_run" ? &o.min_wall_run
                            : key == "min_region_area" ? &o.min_region_area
                            : key == "min_obstacle" ? &o.min_obstacle
+                           : key == "spur_width" ? &o.spur_width
                            : key == "min_area" ? &o.min_area
                            : key == "wall_tolerance_px" ? &o.wall_tolerance_px
                            : key == "corridor_aspect" ? &o.corridor_aspect
@@ -185,7 +186,7 @@ void bind_generation(py::module_& m) {
     m.def("generate", &generate, py::arg("grid"), py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
           "An occupancy grid segmented into an osmAG floor (as `osmag generate`); options as keywords: level, height, "
           "name_prefix, geo_origin=(lat, lon), yaw_deg, door_width, max_door_width, min_wall_run, min_region_area, "
-          "min_obstacle, min_area, wall_tolerance_px, corridor_aspect.");
+          "min_obstacle, spur_width, min_area, wall_tolerance_px, corridor_aspect.");
     m.def("generate_from_yaml", &generate_from_yaml, py::arg("yaml_path"),
           "generate() from a map_server YAML and its image.");
     map_class(m).def("rasterize", &rasterize, py::arg("level"), py::arg("resolution") = 0.05, py::kw_only(),

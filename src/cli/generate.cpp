@@ -60,6 +60,7 @@ nlohmann::json to_json(const GenerateCliOptions& o, const generation::OccupancyG
               {"speck_cells", r.noise.region_cells_dropped},
               {"obstacles_filled", r.noise.obstacles_filled},
               {"obstacle_cells_filled", r.noise.obstacle_cells_filled},
+              {"spur_cells_pruned", r.noise.spur_cells_pruned},
               {"pinch_cells_cleared", r.noise.pinch_cells_cleared}}},
             {"free_space", {{"regions", r.regions}, {"obstacles", r.obstacles}, {"free_cells", r.free_cells}}},
             {"walls", {{"corners_traced", r.walls.corners_before}, {"corners_kept", r.walls.corners_after}}},
@@ -96,7 +97,8 @@ int run(const GenerateCliOptions& o) {
                          "longitude 0; the map is not georeferenced\n";
         std::cerr << "osmag generate: " << grid.width() << " × " << grid.height() << " px at " << grid.resolution()
                   << " m: " << r.regions << " free regions (" << r.noise.regions_dropped << " specks dropped, "
-                  << r.noise.obstacles_filled << " noise obstacles filled), " << r.obstacles << " obstacles → "
+                  << r.noise.obstacles_filled << " noise obstacles filled, " << r.noise.spur_cells_pruned
+                  << " spur cells pruned), " << r.obstacles << " obstacles → "
                   << r.rooms << " rooms, " << r.corridors << " corridors, " << r.doorways << " doorways, "
                   << r.openings << " openings (" << r.segment.faces_merged << " small areas merged); wrote "
                   << o.output << '\n';
@@ -119,6 +121,8 @@ void add_segmentation_options(CLI::App& app, generation::GenerateOptions& g) {
     app.add_option("--min-region", g.min_region_area, "free components smaller than this are dropped, m² (default 1)");
     app.add_option("--min-obstacle", g.min_obstacle,
                    "obstacles smaller than this are noise and filled, m² (default 0.05); larger ones are kept");
+    app.add_option("--spur-width", g.spur_width,
+                   "free spurs and cracks narrower than this are pruned, metres (default 0.15; 0: none)");
     app.add_option("--corridor-aspect", g.corridor_aspect,
                    "an area this many times longer than wide is a corridor (default 3)");
     app.add_option("--wall-tolerance", g.wall_tolerance_px, "how far a straight wall may leave the pixels (default 1 px)");

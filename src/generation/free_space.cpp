@@ -98,6 +98,78 @@ void fill_small_obstacles(Mask& mask, std::size_t min_cells, std::vector<std::in
     }
 }
 
+// The window of k cells along a row or a column at each cell: with `all`, whether the k
+// cells starting there lie inside the grid and are all set (erosion); otherwise whether
+// any of the k cells ending there is set (dilation).
+struct Window {
+    int k;
+    bool all;
+    std::uint8_t value(int count, int start, int n) const noexcept {
+        return all ? (start + k <= n && count == k) : count > 0;
+    }
+};
+
+// The window along every row, in place. O(cells).
+void row_pass(std::vector<std::uint8_t>& bits, int w, int h, Window window, std::vector<std::uint8_t>& line) {
+    line.resize(static_cast<std::size_t>(w));
+    const int k = window.k;
+    for (int j = 0; j < h; ++j) {
+        std::uint8_t* row = bits.data() + std::size_t(j) * std::size_t(w);
+        std::copy(row, row + w, line.begin());
+        int count = 0;  // set cells in the current window
+        if (window.all) {
+            for (int i = w - 1; i >= 0; --i) {  // window [i, i + k)
+                count += line[std::size_t(i)] - (i + k < w ? line[std::size_t(i + k)] : 0);
+                row[i] = window.value(count, i, w);
+            }
+        } else {
+            for (int i = 0; i < w; ++i) {  // window (i − k, i]
+                count += line[std::size_t(i)] - (i >= k ? line[std::size_t(i - k)] : 0);
+                row[i] = window.value(count, 0, w);
+            }
+        }
+    }
+}
+
+// The window along every column, in place, a row at a time (cache-friendly): a count per
+// column and a ring of the last k rows as they were. O(cells), k rows of scratch.
+void column_pass(std::vector<std::uint8_t>& bits, int w, int h, Window window) {
+    const int k = window.k;
+    const auto width = std::size_t(w);
+    std::vector<int> count(width, 0);
+    std::vector<std::uint8_t> ring(std::size_t(k) * width, 0);
+    for (int step = 0; step < h; ++step) {
+        // Erosion runs downwards (window [j, j + k)), dilation upwards (window (j − k, j]).
+        const int j = window.all ? h - 1 - step : step;
+        std::uint8_t* row = bits.data() + std::size_t(j) * width;
+        std::uint8_t* saved = ring.data() + std::size_t(j % k) * width;  // the row k steps back
+        const bool drop = step >= k;
+        for (std::size_t i = 0; i < width; ++i) {
+            count[i] += row[i] - (drop ? saved[i] : 0);
+            saved[i] = row[i];
+            row[i] = window.value(count[i], j, h);
+        }
+    }
+}
+
+// The morphological opening of the free mask by a k × k square: a free cell stays free
+// when some k × k block of free cells holds it. Spurs and cracks narrower than k cells
+// (laser rays into unknown space, gaps between racks no robot fits through) become
+// obstacle; any free space that is a union of such blocks, a wall's staircase included,
+// is unchanged. Separable: erosion by rows then columns, dilation likewise. O(cells), one
+// byte a cell of scratch.
+void prune_spurs(const Mask& mask, std::vector<std::uint8_t>& cells, int k, FreeSpaceReport& report) {
+    if (k <= 1) return;
+    const int w = mask.width(), h = mask.height();
+    std::vector<std::uint8_t> bits(cells), line;
+    for (const bool all : {true, false}) {
+        row_pass(bits, w, h, Window{k, all}, line);
+        column_pass(bits, w, h, Window{k, all});
+    }
+    for (std::size_t at = 0; at < cells.size(); ++at)
+        if (cells[at] != 0 && bits[at] == 0) cells[at] = 0, ++report.spur_cells_pruned;
+}
+
 int free_neighbours(const Mask& mask, int i, int j) {
     int count = 0;
     for (int d = 0; d < 4; ++d) count += mask.free(i + step_i[d], j + step_j[d]) ? 1 : 0;
@@ -244,6 +316,7 @@ FreeSpace trace_free_space(const OccupancyGrid& grid, const FreeSpaceOptions& op
     std::vector<std::int32_t> label(space.free.size(), -1);
     CellList stack;
     fill_small_obstacles(mask, options.min_obstacle_cells, label, stack, space.report);
+    prune_spurs(mask, space.free, options.min_spur_cells, space.report);
     clear_pinches(mask, space.report);
     std::fill(label.begin(), label.end(), -1);
     label_regions(mask, options.min_region_cells, label, stack, space.regions, space.report);

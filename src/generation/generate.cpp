@@ -20,6 +20,8 @@ void check_options(const GenerateOptions& o) {
     require(std::isfinite(o.min_wall_run) && o.min_wall_run >= 0, "the wall run must be finite and >= 0");
     for (const double area : {o.min_region_area, o.min_obstacle, o.min_area})
         require(std::isfinite(area) && area >= 0 && area < 1e12, "areas must be finite and >= 0 (square metres)");
+    require(std::isfinite(o.spur_width) && o.spur_width >= 0 && o.spur_width < 1e3,
+            "the spur width must be finite and >= 0 (metres)");
     require(std::isfinite(o.wall_tolerance_px) && o.wall_tolerance_px >= 0, "the wall tolerance must be >= 0 pixels");
     require(std::isfinite(o.corridor_aspect) && o.corridor_aspect >= 1, "the corridor aspect must be >= 1");
     require(model::parse_decimal(o.level).has_value(), "the level must be one number (1, -1, 0.5)");
@@ -35,6 +37,14 @@ std::size_t cells_of(double square_metres, double resolution) {
     return static_cast<std::size_t>(std::ceil(square_metres / (resolution * resolution)));
 }
 
+// Spurs narrower than `width` metres are pruned: a block of k = ⌈width / res⌉ cells must
+// hold a free cell (a bit below, so that 0.15 m at 0.05 m is 3 cells, not 4). Capped at
+// the grid's size, which then keeps nothing narrower than the whole grid.
+int spur_cells(double width, double resolution, const OccupancyGrid& grid) {
+    const double k = std::ceil(width / resolution - 1e-9);
+    return static_cast<int>(std::min(k, double(std::max(grid.width(), grid.height()) + 1)));
+}
+
 }  // namespace
 
 GeneratedMap generate_osmag(const OccupancyGrid& grid, const GenerateOptions& options) {
@@ -43,6 +53,7 @@ GeneratedMap generate_osmag(const OccupancyGrid& grid, const GenerateOptions& op
     FreeSpaceOptions noise;
     noise.min_region_cells = cells_of(options.min_region_area, res);
     noise.min_obstacle_cells = cells_of(options.min_obstacle, res);
+    noise.min_spur_cells = spur_cells(options.spur_width, res, grid);
     const FreeSpace traced = trace_free_space(grid, noise);
     SimplifyOptions walls;
     walls.tolerance_cells = options.wall_tolerance_px;

@@ -155,6 +155,45 @@ TEST_CASE("a pinch loses one free cell, so that rings never touch", "[generation
     CHECK(stairs.report.pinch_cells_cleared == 2);
 }
 
+TEST_CASE("spurs and cracks narrower than the spur width are pruned, walls are not", "[generation][free_space]") {
+    // A 5 × 4 room with a one-cell ray and a two-cell crack leaving its top wall, and a
+    // two-cell channel to a 3 × 3 room on the right.
+    const auto grid = grid_from({"#.#..######",
+                                 "#.#..######",
+                                 ".....##....",
+                                 ".....##....",
+                                 ".........##",
+                                 ".....##....",
+                                 "...........",
+                                 ".....##...."});
+    FreeSpaceOptions options;
+    const auto raw = trace_free_space(grid, options);
+    REQUIRE(raw.regions.size() == 1);
+    CHECK(raw.report.spur_cells_pruned == 0);
+    options.min_spur_cells = 3;
+    const auto pruned = trace_free_space(grid, options);
+    check_free_space(pruned);
+    // Pruned: the ray (2 cells), the crack (4), the two one-cell channels (2 × 2) and the
+    // right room's upper part, two rows under a wall beside a notch (10): no 3 × 3 free
+    // block holds them. The left room and the right room's lower 4 × 3 stay whole.
+    CHECK(pruned.report.spur_cells_pruned == 20);
+    REQUIRE(pruned.regions.size() == 2);
+    CHECK(text(pruned.regions[0].outer) == text(ring({{0, 0}, {5, 0}, {5, 6}, {0, 6}})));
+    CHECK(pruned.regions[0].cells == 30);
+    CHECK(text(pruned.regions[1].outer) == text(ring({{7, 0}, {11, 0}, {11, 3}, {7, 3}})));
+    CHECK(raw.regions[0].cells == 30 + 12 + 20);
+
+    // A room with a 45° staircase wall meeting its other walls at 135°: a union of 3 × 3
+    // free blocks, untouched. (A wedge narrower than 90° would lose its tip.)
+    const auto stairs = grid_from({".......###", "........##", ".........#", "..........", "..........",
+                                   "..........", ".........."});
+    const auto kept = trace_free_space(stairs, options);
+    CHECK(kept.report.spur_cells_pruned == 0);
+    CHECK(kept.regions.at(0).cells == 64);
+    options.min_spur_cells = 1;  // 1 × 1 blocks: nothing is ever pruned
+    CHECK(trace_free_space(grid, options).report.spur_cells_pruned == 0);
+}
+
 TEST_CASE("free specks below the noise size are dropped", "[generation][free_space]") {
     FreeSpaceOptions options;
     options.min_region_cells = 4;

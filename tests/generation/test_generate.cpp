@@ -223,8 +223,8 @@ TEST_CASE("Nav2's maps: free space kept, obstacles kept out, 0 validation errors
         const char* file;
         std::size_t rooms, corridors, doorways, openings;
     };
-    for (const Expected e : {Expected{"depot.yaml", 11, 7, 15, 10}, Expected{"warehouse.yaml", 4, 4, 0, 14},
-                             Expected{"tb3_sandbox.yaml", 2, 2, 12, 0}}) {
+    for (const Expected e : {Expected{"depot.yaml", 12, 4, 13, 5}, Expected{"warehouse.yaml", 2, 6, 0, 14},
+                             Expected{"tb3_sandbox.yaml", 1, 2, 10, 0}}) {
         GRID_OR_SKIP(yaml, e.file);
         INFO(e.file);
         const auto grid = read_grid_yaml(yaml);

@@ -4,9 +4,10 @@
 //
 // Free cells form regions by 4-connectivity; occupied and unknown cells are obstacles
 // (8-connected, and so are cells outside the grid). Before tracing, the mask is cleaned:
-// enclosed obstacles smaller than min_obstacle_cells become free, every pinch (a 2 × 2
-// block whose two free cells touch only at a corner) loses one free cell, and regions
-// smaller than min_region_cells become obstacles. Without pinches each pixel corner has
+// enclosed obstacles smaller than min_obstacle_cells become free, free spurs narrower than
+// min_spur_cells become obstacle (an opening by a square), every pinch (a 2 × 2 block whose
+// two free cells touch only at a corner) loses one free cell, and regions smaller than
+// min_region_cells become obstacles. Without pinches each pixel corner has
 // at most one boundary edge leaving it, so every ring is simple and no two rings touch.
 #pragma once
 
@@ -48,13 +49,17 @@ struct FreeRegion {
 struct FreeSpaceOptions {
     std::size_t min_region_cells = 0;    ///< free regions with fewer cells are dropped (specks)
     std::size_t min_obstacle_cells = 0;  ///< enclosed obstacles with fewer cells become free
-    /// Larger grids are refused (GridError): tracing takes about 6 bytes a cell.
+    /// Free cells that no min_spur_cells × min_spur_cells block of free cells holds become
+    /// obstacle (thin spurs, cracks); 0 or 1: none.
+    int min_spur_cells = 0;
+    /// Larger grids are refused (GridError): tracing takes about 7 bytes a cell.
     std::uint64_t max_cells = std::uint64_t{1} << 27;
 };
 
 struct FreeSpaceReport {
     std::size_t obstacles_filled = 0;  ///< enclosed obstacles made free (noise)
     std::size_t obstacle_cells_filled = 0;
+    std::size_t spur_cells_pruned = 0;   ///< free cells of spurs made obstacle
     std::size_t pinch_cells_cleared = 0;  ///< free cells made obstacle to undo a pinch
     std::size_t regions_dropped = 0;      ///< free specks made obstacle
     std::size_t region_cells_dropped = 0;

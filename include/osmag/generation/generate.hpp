@@ -4,7 +4,7 @@
 // floor written as an osmAG document: a `structure` area holding the rooms and corridors,
 // a passage at every cut with both nodes shared by the two areas it joins.
 //
-// Complexity: O(cells) for the trace (about 6 bytes a cell), then the work grows with the
+// Complexity: O(cells) for the trace (about 7 bytes a cell), then the work grows with the
 // walls' length, not with the pixels: simplification O(n log² n) a round, cuts
 // O(n log n + n · k), openings O(h · k · n_near), faces O((m + 1) · (n + c) log n) for n
 // wall corners, k reflex corners in reach of one another, h holes, c cuts, m merges.
@@ -28,6 +28,8 @@ struct GenerateOptions {
     double min_wall_run = 0.5;     ///< how long a wall must run on both sides of such a gap
     double min_region_area = 1.0;  ///< free components smaller than this are noise (dropped)
     double min_obstacle = 0.05;    ///< enclosed obstacles smaller than this are noise (filled)
+    /// Free spurs and cracks narrower than this are pruned (made obstacle); 0: none.
+    double spur_width = 0.15;
     double min_area = 2.0;         ///< faces smaller than this are merged into a neighbour
     double wall_tolerance_px = 1.0;  ///< how far (in pixels) a simplified wall may leave the traced one
     double corridor_aspect = 3.0;    ///< see SegmentOptions::corridor_min_aspect
