@@ -38,6 +38,9 @@ TEST_CASE("osmag generate: a rasterised floor back as areas and doors", "[genera
     CHECK(j["map"]["openings"] == 0);
     CHECK(j["georeferenced"] == true);
     CHECK(j["free_space"]["regions"] == 1);
+    // One nub of two pixels, a cell wide, beside a wall's round end (near the floor's
+    // south-west corner), no 3 × 3 free block holds: pruned as a spur.
+    CHECK(j["noise"]["spur_cells_pruned"] == 2);
     CHECK(j["grid"]["width"] == 1206);
     CHECK(result.err.find("1206 × 256 px at 0.05 m: 1 free regions") != std::string::npos);
     CHECK(result.err.find("20 rooms, 3 corridors, 22 doorways, 0 openings") != std::string::npos);
@@ -94,6 +97,9 @@ TEST_CASE("osmag generate: options, placeholder origin, errors", "[generation][g
     const auto door = run_cli({"generate", yaml, "--door-width", "0", "-o", dir + "/x.osm"});
     CHECK(door.exit_code == 2);
     CHECK(door.err.find("door width") != std::string::npos);
+    const auto spur = run_cli({"generate", yaml, "--spur-width", "-1", "-o", dir + "/x.osm"});
+    CHECK(spur.exit_code == 2);
+    CHECK(spur.err.find("the spur width must be finite and >= 0") != std::string::npos);
     const auto origin = run_cli({"generate", yaml, "--origin", "95,0", "-o", dir + "/x.osm"});
     CHECK(origin.exit_code == 2);
     const auto level = run_cli({"generate", yaml, "--level", "one", "-o", dir + "/x.osm"});

@@ -53,6 +53,19 @@ def test_generate_two_rooms_from_numpy():
     assert route.found and route.length_m == pytest.approx(6.0, abs=1e-6)
 
 
+def test_generate_prunes_cracks_narrower_than_the_spur_width():
+    free = two_room_grid()
+    free[:, 98:102] = False
+    free[40:42, 98:102] = True  # a 10 cm crack through the wall
+    pruned = osmag.generate(free, 0.05)
+    assert len(pruned.passages) == 0
+    assert len([a for a in pruned.areas if a.type in ("room", "corridor")]) == 2
+    kept = osmag.generate(free, 0.05, spur_width=0)
+    assert len(kept.passages) == 1
+    width = np.linalg.norm(kept.passages[0].points[0] - kept.passages[0].points[1])
+    assert width == pytest.approx(0.1, abs=1e-9)
+
+
 def test_generate_checks_its_grid():
     with pytest.raises(TypeError):
         osmag.generate(two_room_grid(), 0.05, bogus_option=1)
