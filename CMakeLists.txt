@@ -15,6 +15,7 @@ option(OSMAG_BUILD_TESTS "Build the test suite" ON)
 option(OSMAG_BUILD_BENCHMARKS "Build osmag-bench" ON)
 option(OSMAG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OSMAG_BUILD_FUZZERS "Build the libFuzzer harnesses in tools/fuzz (needs clang)" OFF)
+option(OSMAG_MIMALLOC "Link the osmag tool with mimalloc (Debian's libmimalloc-dev); off under sanitizers" ON)
 # The real maps the tests and benchmarks use when they are there (tests that need them are
 # reported by ctest as skipped when they are not).
 set(OSMAG_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
@@ -125,6 +126,19 @@ file(GLOB OSMAG_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cp
 add_executable(osmag_cli ${OSMAG_CLI_SOURCES})
 set_target_properties(osmag_cli PROPERTIES OUTPUT_NAME osmag)
 target_link_libraries(osmag_cli PRIVATE osmag CLI11::CLI11 nlohmann_json::nlohmann_json osmag_warnings)
+# The tool, not the library, picks the allocator: on a 100,000-area campus glibc's malloc
+# and its page faults were a third of the load (docs/planning.md, "Scale"). Sanitizers
+# bring their own allocator, so they build without it.
+if(OSMAG_MIMALLOC AND NOT OSMAG_SANITIZE)
+  find_package(mimalloc 2.0 CONFIG QUIET)
+  if(mimalloc_FOUND)
+    target_link_libraries(osmag_cli PRIVATE mimalloc)
+    target_compile_definitions(osmag_cli PRIVATE OSMAG_WITH_MIMALLOC)
+  else()
+    message(WARNING "mimalloc not found (Debian: libmimalloc-dev, installed by tools/setup.sh): "
+                    "the osmag tool uses the C library's malloc, and big maps load slower")
+  endif()
+endif()
 
 # Map generator for benchmarks and property tests: the maps are built by a small library
 # (tools/generator) that the tests link; osmag-generate writes them to files.

@@ -1,5 +1,6 @@
 // osmag: the command-line tool. Subcommands register themselves (command.hpp).
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 
 #include "command.hpp"
@@ -7,7 +8,17 @@
 #include "osmag/io/writer.hpp"
 #include "osmag/version.hpp"
 
+#ifdef OSMAG_WITH_MIMALLOC
+#include <mimalloc.h>
+#endif
+
 int main(int argc, char** argv) {
+#ifdef OSMAG_WITH_MIMALLOC
+    // A big map is hundreds of MB in small pieces: 2 MiB (transparent huge) pages cut the
+    // page faults that dominated loading one. mimalloc has read its options from the
+    // environment by now, so MIMALLOC_LARGE_OS_PAGES, when set, is left to decide.
+    if (!std::getenv("MIMALLOC_LARGE_OS_PAGES")) mi_option_enable(mi_option_large_os_pages);
+#endif
     using namespace osmag::cli;
     CLI::App app{"osmag: exact-geometry engine for osmAG area-graph maps", "osmag"};
     app.require_subcommand(1);
