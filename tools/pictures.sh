@@ -9,6 +9,8 @@
 #   merge-floors.png     the campus's two floors generated apart, merged under one
 #                        building, their stairs marked, linked, and a route between them
 #   nav2-route-graph.svg the campus's floor 1 with its Nav2 route graph (osmag export)
+#   real-floor-drawn.png     SIST_1's level 1 as its authors drew it (when the real maps are there)
+#   real-floor-generated.png that floor rasterised and generated back at the defaults
 # Usage: tools/pictures.sh   (after building; OSMAG=path/to/osmag and OSMAG_REAL_DATA=folder
 # of the real maps override the defaults build/bin/osmag and ../shared/data/real)
 set -euo pipefail
@@ -53,6 +55,15 @@ depot=${OSMAG_GRID_DATA:-../shared/data/grids}/depot.yaml
 if [ -f "$depot" ]; then
   "$osmag" generate "$depot" --origin 31.178,121.59 -o "$scratch/depot.osm"
   "$osmag" render "$scratch/depot.osm" --width 1600 -O -o "$out/generate-depot.png"
+fi
+sist=$(dirname "$real")/SIST_1.osm
+if [ -f "$sist" ]; then
+  "$osmag" render "$sist" --level 1 --width 1600 -O -o "$out/real-floor-drawn.png"
+  "$osmag" rasterize "$sist" --level 1 -o "$scratch/sist1.yaml"
+  info=$("$osmag" info "$sist" --json 2>/dev/null || true)  # exit 1: the map has errors
+  origin=$(python3 -c 'import json, sys; r = json.loads(sys.argv[1])["root"]; print("{},{}".format(r["lat"], r["lon"]))' "$info")
+  "$osmag" generate "$scratch/sist1.yaml" --origin "$origin" -o "$scratch/sist1.osm"
+  "$osmag" render "$scratch/sist1.osm" --width 1600 -O -o "$out/real-floor-generated.png"
 fi
 if [ -f "$real" ]; then
   # Query 1 of ShanghaiTech_merge_2.queries.csv (the paper's kind of route), planned, then drawn.
