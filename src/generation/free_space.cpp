@@ -132,9 +132,10 @@ void row_pass(std::vector<std::uint8_t>& bits, int w, int h, Window window, std:
 }
 
 // The window along every column, in place, a row at a time (cache-friendly): a count per
-// column and a ring of the last k rows as they were. O(cells), k rows of scratch.
+// column and a ring of the last k rows as they were (of min(k, h) rows: with k > h no row
+// ever leaves the window). O(cells), at most the grid again of scratch.
 void column_pass(std::vector<std::uint8_t>& bits, int w, int h, Window window) {
-    const int k = window.k;
+    const int k = std::min(window.k, h);
     const auto width = std::size_t(w);
     std::vector<int> count(width, 0);
     std::vector<std::uint8_t> ring(std::size_t(k) * width, 0);
@@ -143,7 +144,7 @@ void column_pass(std::vector<std::uint8_t>& bits, int w, int h, Window window) {
         const int j = window.all ? h - 1 - step : step;
         std::uint8_t* row = bits.data() + std::size_t(j) * width;
         std::uint8_t* saved = ring.data() + std::size_t(j % k) * width;  // the row k steps back
-        const bool drop = step >= k;
+        const bool drop = step >= window.k;
         for (std::size_t i = 0; i < width; ++i) {
             count[i] += row[i] - (drop ? saved[i] : 0);
             saved[i] = row[i];

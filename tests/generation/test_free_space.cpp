@@ -192,6 +192,10 @@ TEST_CASE("spurs and cracks narrower than the spur width are pruned, walls are n
     CHECK(kept.regions.at(0).cells == 64);
     options.min_spur_cells = 1;  // 1 × 1 blocks: nothing is ever pruned
     CHECK(trace_free_space(grid, options).report.spur_cells_pruned == 0);
+    options.min_spur_cells = 100;  // blocks larger than the grid: nothing stays
+    const auto none = trace_free_space(grid, options);
+    CHECK(none.regions.empty());
+    CHECK(none.report.spur_cells_pruned == raw.regions[0].cells);
 }
 
 TEST_CASE("free specks below the noise size are dropped", "[generation][free_space]") {
