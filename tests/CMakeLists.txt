@@ -71,6 +71,11 @@ add_test(NAME fixtures.generators_reproduce
           ${CMAKE_CURRENT_BINARY_DIR}/fixture-generators)
 set_tests_properties(fixtures.generators_reproduce PROPERTIES LABELS fixtures)
 
+# Every test name reaches its binary intact (a ';' in a name made ctest run nothing and pass).
+add_test(NAME meta.test_names_run_under_ctest
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.py ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(meta.test_names_run_under_ctest PROPERTIES LABELS meta)
+
 # The exported package works from an install prefix.
 add_test(NAME package.find_package
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}

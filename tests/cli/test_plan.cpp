@@ -126,7 +126,7 @@ TEST_CASE("osmag plan --queries on the real map's reference queries", "[planning
     CHECK(found == 20);
 }
 
-TEST_CASE("osmag plan --queries on 1 or 2 threads: the same lines in input order; --no-path", "[planning][cli][real]") {
+TEST_CASE("osmag plan --queries on 1 or 2 threads: the same lines in input order, --no-path", "[planning][cli][real]") {
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const std::string queries = path.substr(0, path.size() - 4) + ".queries.csv";
     const auto one = test::run_cli({"plan", path, "--queries", queries, "--threads", "1"});

@@ -321,7 +321,7 @@ TEST_CASE("A robot radius that closes a neck disconnects the two halves", "[cost
     CHECK_FALSE(from_left[1 - west]);
 }
 
-TEST_CASE("Real map: areas above store_paths_max_passages keep costs only; paths on demand agree",
+TEST_CASE("Real map: areas above store_paths_max_passages keep costs only, paths on demand agree",
           "[costs][real]") {
     REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto map = load(path);

@@ -172,7 +172,7 @@ TEST_CASE("a notch in a wall is a cut only when what it closes off is large enou
     CHECK(doorway_cuts(space, options).empty());
 }
 
-TEST_CASE("a room without reflex corners has no cut; a pillar near a wall has one", "[generation][doorways]") {
+TEST_CASE("a room without reflex corners has no cut, a pillar near a wall has one", "[generation][doorways]") {
     const auto plain = exact_rings(grid_from({"#######", "#.....#", "#.....#", "#######"}));
     CHECK(doorway_cuts(plain).empty());
     // A 2 × 2 pillar in a room: its corners are reflex, but two of them are joined only

@@ -106,7 +106,7 @@ TEST_CASE("a free rectangle is one counter-clockwise ring of its four corners", 
     check_free_space(space);
 }
 
-TEST_CASE("an obstacle inside free space is a clockwise hole; below the noise size it is filled",
+TEST_CASE("an obstacle inside free space is a clockwise hole, below the noise size it is filled",
           "[generation][free_space]") {
     const auto grid = grid_from({".....", ".....", "..#..", ".....", "....."});
     const auto space = trace_free_space(grid);

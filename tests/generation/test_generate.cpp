@@ -196,13 +196,14 @@ TEST_CASE("a map-frame point comes back at the same local point to 1 mm", "[gene
     CHECK(validation_errors(*map) == 0);
 }
 
-TEST_CASE("the same grid gives the same file; bad options are refused", "[generation][generate]") {
+TEST_CASE("the same grid gives the same file, bad options are refused", "[generation][generate]") {
     const auto grid = grid_from({"##############", "#.....##.....#", "#.....##.....#", "#............#",
                                  "#............#", "#.....##.....#", "#.....##.....#", "##############"});
     GenerateOptions options;
     options.min_area = 0.0;
     options.min_region_area = 0.0;
     options.door_width = 0.15;
+    options.spur_width = 0.0;  // the opening is 2 cells (0.1 m): below the default spur width
     const auto first = osmag::io::write_string(generate_osmag(grid, options).document);
     CHECK(first == osmag::io::write_string(generate_osmag(grid, options).document));
     const auto map = load(generate_osmag(grid, options).document);

@@ -53,7 +53,7 @@ TEST_CASE("fuzz findings: every reader finding survives the round trip", "[io][a
     }
 }
 
-TEST_CASE("fuzz finding: a carriage return after </osm> is written as it was, not as &#xD;", "[io][adversarial][fuzz]") {
+TEST_CASE("fuzz finding: a carriage return after </osm> is written as it was, not as a character reference", "[io][adversarial][fuzz]") {
     // Written as "</osm>&#xD;" before: a character reference after the root element is not
     // XML, so the written file did not read back ("Extra content at the end").
     const std::string original = osmag::test::read_text(osmag::test::fixture("adversarial/fuzz/reader_cr_after_root.osm"));

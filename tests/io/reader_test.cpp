@@ -379,7 +379,7 @@ TEST_CASE("reader: odd content inside tags is dropped with a warning, never sile
     CHECK(result.diagnostics.size() == 5);
 }
 
-TEST_CASE("reader: an osm root with namespaces and extra attributes keeps them; deleted() reads action") {
+TEST_CASE("reader: an osm root with namespaces and extra attributes keeps them, deleted() reads action") {
     const auto result = read_string("<osm xmlns:x='urn:x' version='0.6' upload='never'>\n"
                                     "  <node id='1' action='delete' lat='1' lon='2' />\n"
                                     "  <node id='2' lat='1' lon='2' />\n</osm>");

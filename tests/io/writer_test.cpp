@@ -99,7 +99,7 @@ TEST_CASE("writer: numbers use the shortest text that reads back exactly, withou
     CHECK(back.document.nodes[0].lon == 1e-7);
 }
 
-TEST_CASE("writer: tabs, newlines and carriage returns survive as numeric references; other controls are refused") {
+TEST_CASE("writer: tabs, newlines and carriage returns survive as numeric references, other controls are refused") {
     Document doc;
     Node node = make_node(1, 0, 0);
     node.set_tag("note", "a\tb\nc\rd");

@@ -52,7 +52,7 @@ TEST_CASE("a rigid transform plus noise comes back within the noise", "[merge][a
     CHECK(exact.rms < 1e-9);
 }
 
-TEST_CASE("a similarity needs --scale; without it the fit stays rigid", "[merge][align]") {
+TEST_CASE("a similarity needs --scale, without it the fit stays rigid", "[merge][align]") {
     const Similarity truth{-40.0 * pi / 180, 1.05, -3.0, 8.0};
     AlignOptions options;
     options.with_scale = true;

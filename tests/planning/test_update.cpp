@@ -122,7 +122,7 @@ TEST_CASE("update: random edits of the campus answer as a fresh planner", "[plan
     }
 }
 
-TEST_CASE("update: one changed area is re-costed, the others reused; closures kept", "[planning][update]") {
+TEST_CASE("update: one changed area is re-costed, the others reused, closures kept", "[planning][update]") {
     auto version = std::make_unique<Version>(mapgen::generate_map({}).document);
     planning::Planner planner(*version->graph, pedestrian());
     const std::size_t leaves = planner.stats().leaf_areas;

@@ -226,7 +226,7 @@ TEST_CASE("export: GeoJSON of areas and passages", "[render][export]") {
     CHECK(stats.areas == 45);
 }
 
-TEST_CASE("render: a map without levels is one panel; names are escaped", "[render]") {
+TEST_CASE("render: a map without levels is one panel, names are escaped", "[render]") {
     const auto map = model::Map::load(test::fixture("render/no_levels.osm"));
     REQUIRE(map->graph.levels().empty());
     const auto picture = render::render_svg(map->graph, {});
