@@ -47,7 +47,10 @@ bool ends_wall_run(const RegionBoundary& boundary, const Corner& p, GridCorner q
 }
 
 // Each reflex corner's nearest reflex corner across free space (-1: none within reach):
-// within max_width_cells, or within max_wall_gap_cells in a wall line.
+// within max_width_cells, or within max_wall_gap_cells when at least one of the two ends a
+// straight wall run along the cut's line. One is enough: real doors open between a wall's
+// end and a pillar or a cross wall whose faces do not continue the line (SIST_1's west
+// wing); requiring both left those rooms merged with their corridor.
 std::vector<long> nearest_partners(const RegionBoundary& boundary, const std::vector<Corner>& corners,
                                    const DoorwayOptions& options) {
     const double narrow = std::max(0.0, options.max_width_cells);
@@ -71,7 +74,7 @@ std::vector<long> nearest_partners(const RegionBoundary& boundary, const std::ve
             const Int d2 = distance2(p.at, q.at);
             if (d2 > reach2 || d2 == 0) continue;
             if (d2 > narrow2 &&
-                !(ends_wall_run(boundary, p, q.at, options.min_wall_run_cells, options.wall_line_tolerance_cells) &&
+                !(ends_wall_run(boundary, p, q.at, options.min_wall_run_cells, options.wall_line_tolerance_cells) ||
                   ends_wall_run(boundary, q, p.at, options.min_wall_run_cells, options.wall_line_tolerance_cells)))
                 continue;
             if (!boundary.free_segment(p.at, q.at)) continue;

@@ -150,10 +150,36 @@ TEST_CASE("a gap in a straight wall is a cut up to the wall-gap width", "[genera
     check_cuts(space, cuts, 6.0);
     options.min_wall_run_cells = 11.0;  // both runs long enough
     CHECK(doorway_cuts(space, options).size() == 1);
-    options.min_wall_run_cells = 11.5;  // the east run is 11 cells
+    options.min_wall_run_cells = 11.5;  // the east run is 11 cells: the west run alone still counts
+    CHECK(doorway_cuts(space, options).size() == 1);
+    options.min_wall_run_cells = 12.5;  // neither run is long enough
     CHECK(doorway_cuts(space, options).empty());
     options.min_wall_run_cells = 10.0;
     options.max_wall_gap_cells = 4.9;
+    CHECK(doorway_cuts(space, options).empty());
+}
+
+TEST_CASE("a wall ending at a pillar across a gap is a cut up to the wall-gap width", "[generation][doorways]") {
+    // A room (south) and a corridor (north) split by a wall that runs 12 cells from the
+    // west wall and stops 5 cells short of a 3 × 4 pillar set into the wall's line: the
+    // pillar's faces do not continue the line, so only the west end ends a wall run (a
+    // door between a wall's end and a pillar, as in SIST_1's west wing).
+    const auto space = exact_rings(grid_from({"##############################", "#............................#",
+                                              "#................###.........#", "#................###.........#",
+                                              "############.....#############", "#................###.........#",
+                                              "#............................#", "##############################"}));
+    DoorwayOptions options;
+    options.max_width_cells = 4.0;
+    CHECK(doorway_cuts(space, options).empty());
+    options.max_wall_gap_cells = 6.0;
+    const auto cuts = doorway_cuts(space, options);
+    REQUIRE(cuts.size() == 1);
+    // From the wall's end to the pillar's nearest corner (its face has none opposite):
+    // √26 cells, a tenth of a cell longer than the perpendicular across the gap.
+    CHECK(text(cuts[0]) == "(17,2)-(12,3)");
+    CHECK(cuts[0].width_cells == Approx(std::sqrt(26.0)));
+    check_cuts(space, cuts, 6.0);
+    options.min_wall_run_cells = 12.5;  // the west run is 12 cells
     CHECK(doorway_cuts(space, options).empty());
 }
 
