@@ -1,14 +1,21 @@
 // generation benchmarks: rasterising a floor of the real map (target <= 50 ms for
 // BM_RasterizeRealMapFloor), reading Nav2's largest demo grid, tracing its free space and
-// simplifying the rings and finding its doorway cuts; the whole of `osmag generate` on it
+// simplifying the rings and finding its doorway cuts (and, for comparison, CGAL's segment
+// Delaunay graph of the same walls); the whole of `osmag generate` on it
 // and on floors of 1000 × 1000 and 4000 × 4000 px (targets <= 1 s and <= 15 s, peak
 // memory <= 1 GB: run one at a time with --benchmark_filter for the peak_rss_mb counter).
 #include <benchmark/benchmark.h>
+
+#include <CGAL/Segment_Delaunay_graph_2.h>
+#include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <sys/resource.h>
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "generator/map_generator.hpp"
 #include "osmag/generation/generate.hpp"
@@ -116,6 +123,41 @@ void BM_DoorwayCutsNav2Warehouse(benchmark::State& state) {
     state.counters["cuts"] = static_cast<double>(cuts);
 }
 BENCHMARK(BM_DoorwayCutsNav2Warehouse)->Unit(benchmark::kMillisecond);
+
+/// For comparison (docs/generate.md, "Doorway cuts"): CGAL's segment Delaunay graph of the
+/// same simplified warehouse's wall segments, the diagram a medial-axis doorway finder
+/// would start from (its clearance minima still to be found). The filtered traits CGAL's
+/// manual recommends, exact predicates; the rings are simple and never touch, so the
+/// traits without intersections do.
+void BM_SegmentDelaunayGraphNav2Warehouse(benchmark::State& state) {
+    using Traits = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<CGAL::Simple_cartesian<double>,
+                                                                                       CGAL::Field_with_sqrt_tag>;
+    const std::string path = warehouse_yaml(state);
+    if (path.empty()) return;
+    const auto grid = osmag::generation::read_grid_yaml(path);
+    const auto space = osmag::generation::simplify_free_space(osmag::generation::trace_free_space(grid, noise_removal(grid)));
+    std::vector<std::pair<Traits::Point_2, Traits::Point_2>> segments;
+    const auto add = [&](const osmag::generation::CornerRing& ring) {
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+            const auto a = ring[k], b = ring[(k + 1) % ring.size()];
+            segments.emplace_back(Traits::Point_2(a.i, a.j), Traits::Point_2(b.i, b.j));
+        }
+    };
+    for (const auto& region : space.regions) {
+        add(region.outer);
+        for (const auto& hole : region.holes) add(hole);
+    }
+    std::size_t vertices = 0;
+    for (auto _ : state) {
+        CGAL::Segment_Delaunay_graph_2<Traits> diagram;
+        for (const auto& [a, b] : segments) diagram.insert(a, b);
+        vertices = diagram.number_of_vertices();
+        benchmark::DoNotOptimize(vertices);
+    }
+    state.counters["segments"] = static_cast<double>(segments.size());
+    state.counters["sites"] = static_cast<double>(vertices);
+}
+BENCHMARK(BM_SegmentDelaunayGraphNav2Warehouse)->Unit(benchmark::kMillisecond);
 
 /// The process's peak resident memory so far, in MB.
 double peak_rss_mb() {
