@@ -132,6 +132,19 @@ TEST_CASE("an opening in a wall is one cut across it", "[generation][doorways]")
     CHECK(doorway_cuts(space, options).empty());
 }
 
+namespace {
+
+/// A 5-cell gap's cuts: none at a narrowing width of 4 cells, then those at a wall-gap
+/// width of 6 (left in `options`).
+std::vector<DoorwayCut> wall_gap_cuts(const SimplifiedFreeSpace& space, DoorwayOptions& options) {
+    options.max_width_cells = 4.0;
+    CHECK(doorway_cuts(space, options).empty());
+    options.max_wall_gap_cells = 6.0;
+    return doorway_cuts(space, options);
+}
+
+}  // namespace
+
 TEST_CASE("a gap in a straight wall is a cut up to the wall-gap width", "[generation][doorways]") {
     // A corridor 5 cells wide leaves the room's north wall: no narrowing, but a gap between
     // the wall's two runs (12 and 11 cells long).
@@ -140,10 +153,7 @@ TEST_CASE("a gap in a straight wall is a cut up to the wall-gap width", "[genera
                                               "#............................#", "#............................#",
                                               "##############################"}));
     DoorwayOptions options;
-    options.max_width_cells = 4.0;
-    CHECK(doorway_cuts(space, options).empty());
-    options.max_wall_gap_cells = 6.0;
-    const auto cuts = doorway_cuts(space, options);
+    const auto cuts = wall_gap_cuts(space, options);
     REQUIRE(cuts.size() == 1);
     CHECK(text(cuts[0]) == "(18,4)-(13,4)");  // ring order: the east end comes first
     CHECK(cuts[0].width_cells == 5.0);
@@ -169,10 +179,7 @@ TEST_CASE("a wall ending at a pillar across a gap is a cut up to the wall-gap wi
                                               "############.....#############", "#................###.........#",
                                               "#............................#", "##############################"}));
     DoorwayOptions options;
-    options.max_width_cells = 4.0;
-    CHECK(doorway_cuts(space, options).empty());
-    options.max_wall_gap_cells = 6.0;
-    const auto cuts = doorway_cuts(space, options);
+    const auto cuts = wall_gap_cuts(space, options);
     REQUIRE(cuts.size() == 1);
     // From the wall's end to the pillar's nearest corner (its face has none opposite):
     // √26 cells, a tenth of a cell longer than the perpendicular across the gap.
