@@ -159,9 +159,8 @@ void column_pass(std::vector<std::uint8_t>& bits, int w, int h, Window window) {
 // obstacle; any free space that is a union of such blocks, a wall's staircase included,
 // is unchanged. Separable: erosion by rows then columns, dilation likewise. O(cells), one
 // byte a cell of scratch.
-void prune_spurs(const Mask& mask, std::vector<std::uint8_t>& cells, int k, FreeSpaceReport& report) {
+void prune_spurs(std::vector<std::uint8_t>& cells, int w, int h, int k, FreeSpaceReport& report) {
     if (k <= 1) return;
-    const int w = mask.width(), h = mask.height();
     std::vector<std::uint8_t> bits(cells), line;
     for (const bool all : {true, false}) {
         row_pass(bits, w, h, Window{k, all}, line);
@@ -317,7 +316,7 @@ FreeSpace trace_free_space(const OccupancyGrid& grid, const FreeSpaceOptions& op
     std::vector<std::int32_t> label(space.free.size(), -1);
     CellList stack;
     fill_small_obstacles(mask, options.min_obstacle_cells, label, stack, space.report);
-    prune_spurs(mask, space.free, options.min_spur_cells, space.report);
+    prune_spurs(space.free, space.width, space.height, options.min_spur_cells, space.report);
     clear_pinches(mask, space.report);
     std::fill(label.begin(), label.end(), -1);
     label_regions(mask, options.min_region_cells, label, stack, space.regions, space.report);

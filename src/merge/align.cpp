@@ -106,13 +106,13 @@ model::LocalPoint Similarity::apply(model::LocalPoint p) const noexcept {
 
 AlignResult estimate_alignment(const std::vector<PointPair>& pairs, const AlignOptions& options) {
     if (pairs.size() < 2) throw AlignError("need at least 2 pairs of points, not " + std::to_string(pairs.size()));
-    for (const auto& p : pairs)
+    for (const auto& p : pairs) {
         if (!std::isfinite(p.a.x) || !std::isfinite(p.a.y) || !std::isfinite(p.b.x) || !std::isfinite(p.b.y))
             throw AlignError("a pair has a coordinate that is not a finite number");
-    for (const auto& p : pairs)
         if (std::max({std::abs(p.a.x), std::abs(p.a.y), std::abs(p.b.x), std::abs(p.b.y)}) > kMaxCoordinateM)
             throw AlignError("a pair has a coordinate more than 40,000 km from its map's origin: not a point of a map "
                              "(are the columns metres of the local frame?)");
+    }
     if (options.robust && !(options.inlier_threshold_m > 0))
         throw AlignError("the inlier threshold must be a positive number of metres");
     std::vector<std::size_t> use(pairs.size());

@@ -34,7 +34,7 @@ struct DoorwayOptions {
     /// The widest gap in a wall line that is a cut, in cells; at most max_width_cells
     /// turns it off.
     double max_wall_gap_cells = 0.0;
-    /// How long the wall runs on both sides of such a gap must be, in cells.
+    /// How long a wall must run beyond one end (at least) of such a gap, in cells.
     double min_wall_run_cells = 10.0;
     /// How far (in cells) the corners of such a run may lie from the gap's line (a
     /// rounded wall end, a wall a pixel off).

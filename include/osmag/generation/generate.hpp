@@ -25,7 +25,7 @@ namespace osmag::generation {
 struct GenerateOptions {
     double door_width = 1.2;       ///< the widest narrowing that is a doorway
     double max_door_width = 2.0;   ///< the widest gap in a straight wall line that is a doorway
-    double min_wall_run = 0.5;     ///< how long a wall must run on both sides of such a gap
+    double min_wall_run = 0.5;     ///< how long a wall must run beyond one end (at least) of such a gap
     double min_region_area = 1.0;  ///< free components smaller than this are noise (dropped)
     double min_obstacle = 0.05;    ///< enclosed obstacles smaller than this are noise (filled)
     /// Free spurs and cracks narrower than this are pruned (made obstacle); 0: none.
