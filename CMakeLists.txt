@@ -38,6 +38,8 @@ pkg_check_modules(OSMAG_RENDER_DEPS REQUIRED IMPORTED_TARGET librsvg-2.0 cairo l
 # The generation module reads map_server YAML and PGM / PNG occupancy grids.
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
+# core's checksums (the prepared planner file) are XXH3 from libxxhash.
+pkg_check_modules(OSMAG_XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
@@ -94,6 +96,9 @@ foreach(module IN LISTS OSMAG_MODULES)
     PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:osmag_warnings>)
   list(APPEND OSMAG_MODULE_TARGETS osmag_${module})
 endforeach()
+target_link_libraries(osmag_core PRIVATE PkgConfig::OSMAG_XXHASH)
+# The prepared planner file records the osmag version that wrote it.
+target_link_libraries(osmag_planning PRIVATE osmag_version)
 if(TARGET osmag_io)
   target_link_libraries(osmag_io PRIVATE LibXml2::LibXml2)
 endif()

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libxml2-dev
           catch2 libgeographiclib-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
           osmium-tool pkg-config librsvg2-dev libcairo2-dev libpng-dev zlib1g-dev libyaml-cpp-dev gdal-bin libxml2-utils
-          libmimalloc-dev python3 pybind11-dev python3-dev python3-numpy python3-pytest clang libclang-rt-14-dev)
+          libmimalloc-dev libxxhash-dev python3 pybind11-dev python3-dev python3-numpy python3-pytest clang libclang-rt-14-dev)
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then

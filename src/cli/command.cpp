@@ -18,8 +18,10 @@ Registrar::Registrar(std::string name, std::string description, int order, Comma
     command_registry().push_back({std::move(name), std::move(description), order, std::move(setup)});
 }
 
-void add_map_options(CLI::App& app, MapOptions& options) {
-    app.add_option("MAP", options.path, "osmAG map (OSM XML)")->required();
+void add_map_options(CLI::App& app, MapOptions& options, bool prepared) {
+    app.add_option("MAP", options.path, prepared ? "osmAG map (OSM XML), or a prepared planner (osmag prepare)"
+                                                 : "osmAG map (OSM XML)")
+        ->required();
     app.add_option("--origin", options.origin,
                    "LAT,LON origin of the local frame when the map has no root node");
 }

@@ -45,8 +45,9 @@ struct MapOptions {
     std::string origin;  ///< "lat,lon" when the map has no root node
 };
 
-/// Adds the positional MAP argument and --origin to `app`.
-void add_map_options(CLI::App& app, MapOptions& options);
+/// Adds the positional MAP argument and --origin to `app`; `prepared`: MAP may also be a
+/// prepared planner file (osmag prepare).
+void add_map_options(CLI::App& app, MapOptions& options, bool prepared = false);
 
 /// Reads and builds. Throws io::ReadError (the caller reports it and exits 2) and
 /// CLI::ValidationError for a malformed --origin.

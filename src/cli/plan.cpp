@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "planner_source.hpp"
 #include "ordered_batch.hpp"
 #include "osmag/core/parallel.hpp"
 #include "osmag/interop/places_csv.hpp"
@@ -28,7 +29,7 @@ struct PlanOptions {
     MapOptions map;
     OutputOptions output;
     std::string from, to, from_latlon, to_latlon;
-    std::string profile = "pedestrian";
+    std::string profile;  ///< empty: pedestrian, or a prepared file's own
     std::vector<std::string> avoid;
     std::string queries;
     bool flat = false;
@@ -113,14 +114,13 @@ int run(const PlanOptions& options) {
     } else if (single) {
         throw CLI::ValidationError("plan", "--queries cannot be combined with --from/--to");
     }
-    const auto profile = profile_or_report(options.profile, "plan");
-    if (!profile) return exit_fatal;
-    const auto map = load_map(options.map);
-    map->document.drop_source_layout();  // nothing is written back: a third of a big map's document
     planning::PlannerOptions planner_options;
     planner_options.hierarchy = !options.flat;
     planner_options.refine = !options.no_refine;
-    planning::Planner planner(map->graph, planning::make_cost_model(*profile), planner_options);
+    auto source = load_planner(options.map, options.profile, planner_options, "plan");
+    if (!source) return exit_fatal;
+    const auto& map = source->map;
+    planning::Planner& planner = *source->planner;
     for (const auto& ref : options.avoid) {
         // One element per --avoid: a name or id shared by several is refused, not guessed.
         const auto matches = map->graph.resolve_element(ref);
@@ -153,14 +153,14 @@ int run(const PlanOptions& options) {
 const Registrar registrar{
     "plan", "plan a route between two points for a robot profile", 60, [](CLI::App& app) {
         auto options = std::make_shared<PlanOptions>();
-        add_map_options(app, options->map);
+        add_map_options(app, options->map, true);
         app.add_option("--from", options->from, "start X,Y,LEVEL in the local frame (metres)");
         app.add_option("--to", options->to, "goal X,Y,LEVEL in the local frame (metres)");
         app.add_option("--from-latlon", options->from_latlon, "start LAT,LON,LEVEL (WGS84)");
         app.add_option("--to-latlon", options->to_latlon, "goal LAT,LON,LEVEL (WGS84)");
         app.add_option("--profile", options->profile,
-                       "built-in profile (pedestrian, wheeled, legged) or a profile JSON file")
-            ->capture_default_str();
+                       "built-in profile (pedestrian, wheeled, legged) or a profile JSON file (default: pedestrian; "
+                       "a prepared file's own, which it must match)");
         app.add_option("--avoid", options->avoid, "block these areas / passages (way/-179125, osmAG:id, way id, name; one element each)");
         app.add_option("--queries", options->queries, "CSV of queries; one JSON object per line, in input order");
         app.add_option("--threads", options->threads, "with --queries: threads to plan on (default 0: all cores)");

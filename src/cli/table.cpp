@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "planner_source.hpp"
 #include "osmag/core/parallel.hpp"
 #include "osmag/interop/places_csv.hpp"
 #include "osmag/planning/planner.hpp"
@@ -18,7 +19,7 @@ struct TableOptions {
     MapOptions map;
     OutputOptions output;
     std::string points, sources, destinations;
-    std::string profile = "pedestrian";
+    std::string profile;  ///< empty: pedestrian, or a prepared file's own
     bool csv = false;
     unsigned threads = 0;
 };
@@ -108,10 +109,10 @@ std::string to_csv(const std::vector<interop::PlaceRow>& rows, const std::vector
 }
 
 int run(const TableOptions& o) {
-    const auto profile = profile_or_report(o.profile, "table");
-    if (!profile) return exit_fatal;
-    const auto map = load_map(o.map);
-    map->document.drop_source_layout();  // nothing is written back: a third of a big map's document
+    const auto source = load_planner(o.map, o.profile, {}, "table");
+    if (!source) return exit_fatal;
+    const auto& map = source->map;
+    const planning::Planner& planner = *source->planner;
     std::vector<interop::PlaceRow> rows;
     try {
         rows = interop::read_places_csv(o.points, map->graph.frame(), {""});
@@ -122,7 +123,6 @@ int run(const TableOptions& o) {
     if (rows.empty()) throw CLI::ValidationError("--points", o.points + " has no points");
     const auto from = parse_indices(o.sources, rows.size(), "--sources");
     const auto to = parse_indices(o.destinations, rows.size(), "--destinations");
-    const planning::Planner planner(map->graph, planning::make_cost_model(*profile));
     std::vector<planning::PlacePoint> sources, destinations;
     for (const auto k : from) sources.push_back(rows[k].places[0]);
     for (const auto k : to) destinations.push_back(rows[k].places[0]);
@@ -138,13 +138,14 @@ int run(const TableOptions& o) {
 const Registrar registrar{
     "table", "costs, lengths and times between many places (one search per source)", 65, [](CLI::App& app) {
         auto o = std::make_shared<TableOptions>();
-        add_map_options(app, o->map);
+        add_map_options(app, o->map, true);
         app.add_option("--points", o->points, "CSV of places: x,y,level (local metres) or lat,lon,level, an id column")
             ->required();
         app.add_option("--sources", o->sources, "the points to start from, by index (0,2,5-9; default all)");
         app.add_option("--destinations", o->destinations, "the points to go to, by index (default all)");
-        app.add_option("--profile", o->profile, "built-in profile (pedestrian, wheeled, legged) or a profile JSON file")
-            ->capture_default_str();
+        app.add_option("--profile", o->profile,
+                       "built-in profile (pedestrian, wheeled, legged) or a profile JSON file (default: pedestrian; "
+                       "a prepared file's own, which it must match)");
         app.add_option("--threads", o->threads, "threads to search on (default 0: all cores)");
         app.add_flag("--csv", o->csv, "one line per pair instead of JSON matrices");
         add_output_options(app, o->output);

@@ -1,5 +1,7 @@
 #include "osmag/costs/traversal_costs.hpp"
 
+#include "traversal_costs_impl.hpp"
+
 #include "osmag/core/parallel.hpp"
 
 #include <algorithm>
@@ -30,26 +32,6 @@ std::optional<std::size_t> AreaCosts::position(PassageIndex passage) const noexc
 }
 
 namespace {
-
-using Key = std::vector<std::uint64_t>;
-
-std::uint64_t bits(double value) {
-    if (value == 0.0) value = 0.0;  // -0 and +0 are the same geometry
-    std::uint64_t result;
-    std::memcpy(&result, &value, sizeof result);
-    return result;
-}
-
-struct KeyHash {
-    std::size_t operator()(const Key& key) const noexcept {
-        std::uint64_t h = 0x9e3779b97f4a7c15ull;
-        for (std::uint64_t v : key) {
-            h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-            h *= 0xbf58476d1ce4e5b9ull;
-        }
-        return static_cast<std::size_t>(h ^ (h >> 31));
-    }
-};
 
 struct Nearest {
     double distance = std::numeric_limits<double>::infinity();
@@ -98,56 +80,6 @@ std::string format_metres(double value) {
 
 }  // namespace
 
-/// One area's result, shared between successive compute/update calls.
-struct AreaResult {
-    AreaCosts costs;
-    /// With a radius: the components of the area's free space. Without one the planner
-    /// is the area's polygon, and once the pairs are solved it is dropped (the visibility
-    /// graphs of every area are most of the costs' memory on a big map): `planner()`
-    /// builds it again from `polygon`, once, when a query needs it.
-    std::vector<PolygonShortestPaths> planners;
-    std::vector<Site> sites;              // per passage
-    std::vector<int> site_planner;        // per passage: index into planners, -1 unusable
-    bool rebuild = false;
-    std::vector<LocalPoint> polygon;      // rebuild: the area's polygon as given
-    std::vector<LocalPoint> outline;      // rebuild: the planner's cleaned ring
-    bool outline_simple = false;
-    mutable std::once_flag rebuilt_once;
-    mutable std::optional<PolygonShortestPaths> rebuilt;
-
-    std::size_t planner_count() const noexcept { return rebuild ? 1 : planners.size(); }
-    const PolygonShortestPaths& planner(std::size_t k) const {
-        if (!rebuild) return planners[k];
-        std::call_once(rebuilt_once, [this] { rebuilt.emplace(polygon); });
-        return *rebuilt;
-    }
-    /// Keeps what the outline needs and drops the polygon's planner (radius 0 only).
-    void drop_planner(const std::vector<LocalPoint>& area_polygon) {
-        polygon = area_polygon;
-        outline = planners.front().ring();
-        outline_simple = planners.front().is_simple();
-        planners.clear();
-        rebuild = true;
-    }
-};
-
-struct TraversalCosts::Impl {
-    CostOptions options;
-    std::vector<AreaCosts> areas;         // copies for the public view
-    std::vector<std::shared_ptr<const AreaResult>> results;  // parallel to areas
-    std::unordered_map<AreaIndex, std::size_t> by_area;
-    std::unordered_map<Key, std::shared_ptr<const AreaResult>, KeyHash> cache;
-    CostStats stats;
-
-    static Key key_of(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options);
-    static std::shared_ptr<const AreaResult> compute_area(const model::AreaGraph& graph, const model::Area& area,
-                                                          const CostOptions& options);
-    void run(const model::AreaGraph& graph, const CostOptions& options, bool reuse);
-    const AreaResult& result_of(AreaIndex area) const;
-};
-
-namespace {
-
 std::vector<PassageIndex> unique_passages(const model::Area& area) {
     std::vector<PassageIndex> result;
     for (PassageIndex p : area.passages)
@@ -155,7 +87,6 @@ std::vector<PassageIndex> unique_passages(const model::Area& area) {
     return result;
 }
 
-}  // namespace
 
 namespace {
 
@@ -205,6 +136,13 @@ Key TraversalCosts::Impl::key_of(const model::AreaGraph& graph, const model::Are
     return key;
 }
 
+Key TraversalCosts::Impl::cache_key(const model::AreaGraph& graph, const model::Area& area,
+                                    const CostOptions& options) {
+    Key key = key_of(graph, area, options);
+    key.push_back(std::min<std::size_t>(options.store_paths_max_passages, ~std::uint64_t{0}));
+    return key;
+}
+
 namespace {
 
 /// The costs of one area, step by step: the polygon checked, each passage's crossing point
@@ -216,7 +154,7 @@ public:
         : graph_(graph), area_(area), options_(options), area_ref_(area.ref().str()),
           result_(std::make_shared<AreaResult>()), c_(result_->costs), polygon_(area.polygon) {}
 
-    std::shared_ptr<const AreaResult> build() {
+    std::shared_ptr<AreaResult> build() {
         start();
         check_polygon();
         for (std::size_t i = 0; i < n_; ++i) place_crossing(i);
@@ -438,14 +376,27 @@ private:
 
 }  // namespace
 
-std::shared_ptr<const AreaResult> TraversalCosts::Impl::compute_area(const model::AreaGraph& graph,
+std::shared_ptr<AreaResult> TraversalCosts::Impl::compute_area(const model::AreaGraph& graph,
                                                                      const model::Area& area,
                                                                      const CostOptions& options) {
     return AreaCostBuilder(graph, area, options).build();
 }
 
+void TraversalCosts::Impl::key_loaded_results() {
+    if (!unkeyed) return;
+    for (std::size_t k = 0; k < results.size(); ++k)
+        cache.emplace(cache_key(*unkeyed, unkeyed->area(areas[k].area), options), results[k]);
+    unkeyed = nullptr;
+}
+
 void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions& new_options, bool reuse) {
+    if (reuse) key_loaded_results();
     decltype(cache) next_cache;
+    // A result's costs live in its view (one copy): a reused result's come from its old view.
+    std::vector<AreaCosts> old_areas = std::move(areas);
+    std::unordered_map<const AreaResult*, std::size_t> old_view;
+    if (reuse)
+        for (std::size_t k = 0; k < results.size(); ++k) old_view.emplace(results[k].get(), k);
     areas.clear();
     results.clear();
     by_area.clear();
@@ -457,30 +408,33 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
         const model::Area* area;
         Key key;
         std::shared_ptr<const AreaResult> result;
+        AreaCosts view;
     };
     std::vector<Slot> slots;
     std::vector<std::size_t> missing;
     for (const auto& area : graph.areas()) {
         if (!area.is_leaf() || !model::is_free_space(area.type)) continue;
-        Key key = key_of(graph, area, new_options);
-        key.push_back(std::min<std::size_t>(new_options.store_paths_max_passages, ~std::uint64_t{0}));
+        Key key = cache_key(graph, area, new_options);
         std::shared_ptr<const AreaResult> result;
         if (reuse) {
             const auto found = cache.find(key);
             if (found != cache.end()) result = found->second;
         }
+        AreaCosts reused_view;
         if (!result) missing.push_back(slots.size());
-        slots.push_back({&area, std::move(key), std::move(result)});
+        else reused_view = old_areas[old_view.at(result.get())];
+        slots.push_back({&area, std::move(key), std::move(result), std::move(reused_view)});
     }
     parallel_for(missing.size(), new_options.threads, [&](std::size_t k) {
         Slot& slot = slots[missing[k]];
-        slot.result = compute_area(graph, *slot.area, new_options);
+        auto computed = compute_area(graph, *slot.area, new_options);
+        slot.view = std::move(computed->costs);
+        slot.result = std::move(computed);
     });
     stats.recomputed = missing.size();
     stats.reused = slots.size() - missing.size();
-    for (auto& [area_pointer, key, result] : slots) {
+    for (auto& [area_pointer, key, result, view] : slots) {
         const model::Area& area = *area_pointer;
-        AreaCosts view = result->costs;
         view.area = area.index;            // indices may differ in a new graph
         view.passages = unique_passages(area);
         by_area[area.index] = areas.size();
@@ -566,7 +520,7 @@ const AreaResult& TraversalCosts::Impl::result_of(AreaIndex area) const {
 
 std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std::size_t j) const {
     const AreaResult& result = impl_->result_of(area);
-    const AreaCosts& c = result.costs;
+    const AreaCosts& c = of(area);
     const std::size_t n = c.size();
     if (i >= n || j >= n) throw std::out_of_range("osmag::costs: passage position out of range");
     if (c.paths) return (*c.paths)[i * n + j];

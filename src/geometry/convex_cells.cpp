@@ -3,6 +3,8 @@
 // kept as flat arrays with the dual tree of the cells.
 #include "osmag/geometry/convex_cells.hpp"
 
+#include "osmag/core/binary.hpp"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -358,6 +360,7 @@ ConvexCells::ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<
     impl_->build(ring, keep);
     if (!impl_->valid) *impl_ = Impl{};
 }
+ConvexCells::ConvexCells() : impl_(std::make_unique<Impl>()) {}
 ConvexCells::~ConvexCells() = default;
 ConvexCells::ConvexCells(ConvexCells&&) noexcept = default;
 ConvexCells& ConvexCells::operator=(ConvexCells&&) noexcept = default;
@@ -450,6 +453,61 @@ std::optional<std::vector<LocalPoint>> ConvexCells::shortest_path(const Site& fr
     points.reserve(pulled->corners.size());
     for (const auto& corner : pulled->corners) points.push_back(corner.site.approximate());
     return points;
+}
+
+// --- The prepared planner file --------------------------------------------------------------
+
+void ConvexCells::save(BinaryWriter& out) const {
+    const auto& im = *impl_;
+    out.put_bool(im.valid);
+    out.put_vector(im.vertices);
+    out.put_vector(im.cell_begin);
+    out.put_vector(im.cell_vertices);
+    out.put_vector(im.boxes);
+    out.put_vector(im.parent);
+    out.put_vector(im.depth);
+    out.put_vector(im.parent_edge);
+    out.put_vector(im.edge_cell);
+}
+
+ConvexCells ConvexCells::load(BinaryReader& in) {
+    ConvexCells cells;
+    auto& im = *cells.impl_;
+    im.valid = in.get_bool("cells valid");
+    im.vertices = in.get_vector<LocalPoint>("cell vertices");
+    im.cell_begin = in.get_vector<std::uint32_t>("cell offsets");
+    im.cell_vertices = in.get_vector<std::uint32_t>("cell vertex indices");
+    im.boxes = in.get_vector<Box>("cell boxes");
+    im.parent = in.get_vector<std::int32_t>("cell parents");
+    im.depth = in.get_vector<std::uint32_t>("cell depths");
+    im.parent_edge = in.get_vector<std::array<std::uint32_t, 2>>("cell parent edges");
+    im.edge_cell = in.get_vector<std::uint32_t>("edge cells");
+    const auto n = static_cast<std::uint32_t>(im.vertices.size());
+    const std::size_t count = im.boxes.size();
+    if (im.vertices.size() >= 0xffffffffu || im.cell_begin.size() != (count ? count + 1 : 0) ||
+        im.parent.size() != count || im.depth.size() != count || im.parent_edge.size() != count ||
+        im.edge_cell.size() != (count ? n : 0) || (im.valid && count == 0))
+        in.fail("convex cells of inconsistent sizes");
+    for (std::size_t c = 0; c < count; ++c)
+        if (im.cell_begin[c] > im.cell_begin[c + 1]) in.fail("cell offsets not ascending");
+    if (count && (im.cell_begin.front() != 0 || im.cell_begin.back() != im.cell_vertices.size()))
+        in.fail("cell offsets do not cover the cells");
+    in.check_indices(im.cell_vertices, n, "cell vertex");
+    in.check_indices(im.edge_cell, static_cast<std::uint32_t>(count), "edge cell");
+    for (const auto& e : im.parent_edge)
+        if (e[0] >= n || e[1] >= n) in.fail("portal vertex out of range");
+    // A tree rooted at cell 0: each parent one level up, so that walks up always end.
+    for (std::size_t c = 0; c < count; ++c) {
+        const std::int32_t p = im.parent[c];
+        const bool root_ok = c == 0 && p == -1 && im.depth[0] == 0;
+        const bool child_ok = c > 0 && p >= 0 && static_cast<std::size_t>(p) < count &&
+                              im.depth[c] == im.depth[static_cast<std::size_t>(p)] + 1;
+        if (!root_ok && !child_ok) in.fail("cells do not form a tree");
+    }
+    im.sorted.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) im.sorted.push_back({im.vertices[i], i});
+    std::sort(im.sorted.begin(), im.sorted.end(), [](const auto& a, const auto& b) { return less(a.first, b.first); });
+    return cells;
 }
 
 }  // namespace osmag::geometry

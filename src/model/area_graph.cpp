@@ -201,36 +201,43 @@ std::string describe(const AreaGraph& graph, const ElementMatches& matches) {
 }
 
 std::optional<LocalPoint> AreaGraph::node_point(io::ElementId id) const noexcept {
+    ensure_indexes();
     const auto it = node_by_id_.find(id);
     if (it == node_by_id_.end() || !node_valid_[it->second]) return std::nullopt;
     return node_points_[it->second];
 }
 
 std::optional<AreaIndex> AreaGraph::find_area_by_way(io::ElementId way_id) const noexcept {
+    ensure_indexes();
     const auto it = area_by_way_.find(way_id);
     if (it == area_by_way_.end()) return std::nullopt;
     return it->second;
 }
 
 std::optional<PassageIndex> AreaGraph::find_passage_by_way(io::ElementId way_id) const noexcept {
+    ensure_indexes();
     const auto it = passage_by_way_.find(way_id);
     if (it == passage_by_way_.end()) return std::nullopt;
     return it->second;
 }
 
 std::vector<AreaIndex> AreaGraph::find_areas_by_osmag_id(std::string_view id) const {
+    ensure_indexes();
     return lookup(area_by_osmag_id_, id);
 }
 
 std::vector<AreaIndex> AreaGraph::find_areas_by_name(std::string_view name) const {
+    ensure_indexes();
     return lookup(area_by_name_, name);
 }
 
 std::vector<PassageIndex> AreaGraph::find_passages_by_osmag_id(std::string_view id) const {
+    ensure_indexes();
     return lookup(passage_by_osmag_id_, id);
 }
 
 std::vector<PassageIndex> AreaGraph::find_passages_by_name(std::string_view name) const {
+    ensure_indexes();
     return lookup(passage_by_name_, name);
 }
 

@@ -27,6 +27,13 @@ public:
     std::size_t build(const PassageGraph& passages, AreaCells* previous = nullptr, std::size_t* reused = nullptr,
                       unsigned threads = 1);
 
+    /// For the prepared planner file in two steps, so that reading can run beside the
+    /// rest of the load: read() parses and checks the cells themselves, check() then
+    /// checks them against `passages`' tables (ArchiveError, in `in`'s words).
+    void save(BinaryWriter& out) const;
+    void read(BinaryReader& in);
+    void check(const BinaryReader& in, const PassageGraph& passages);
+
     /// The cells of `area`, or nullptr when it has none.
     const geometry::ConvexCells* cells(AreaIndex area) const {
         return area < tables_.size() ? tables_[area].get() : nullptr;

@@ -47,6 +47,11 @@ public:
     /// children's edges, non-leaf children's tables). Counts into `stats`.
     void build(const PassageGraph& passages, PlannerStats& stats);
 
+    /// For the prepared planner file; load() checks every step against `passages` and
+    /// the other summaries, so that expand() stays inside them.
+    void save(BinaryWriter& out) const;
+    void load(BinaryReader& in, const PassageGraph& passages);
+
     bool empty() const noexcept { return summaries_.empty(); }
     const Summary& summary(AreaIndex area) const { return summaries_[area]; }
     /// Appends the leaf hops of the route from boundary passage i to j of `area`.

@@ -18,6 +18,10 @@ public:
     /// the passages with edges (landmarks on the map's rim), one Dijkstra each.
     void build(const PassageGraph& passages, std::size_t count);
 
+    /// For the prepared planner file; load() checks the sizes against `passages`.
+    void save(BinaryWriter& out) const;
+    void load(BinaryReader& in, const PassageGraph& passages);
+
     std::size_t size() const noexcept { return landmarks_.size(); }
     bool empty() const noexcept { return landmarks_.empty(); }
 

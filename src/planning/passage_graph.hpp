@@ -82,6 +82,11 @@ struct PassageGraph {
     void build_components();
     /// dead_end; all 0 unless `skip_dead_ends`.
     void build_dead_ends(bool skip_dead_ends);
+    /// What evaluate_model, build_edges, build_components and build_dead_ends made, for
+    /// the prepared planner file; load() reads it back after prepare(), checking every
+    /// index against the tables (ArchiveError).
+    void save(BinaryWriter& out) const;
+    void load(BinaryReader& in);
     /// Adds `delta` to the dirty count of `area` and its ancestors.
     void mark_dirty(AreaIndex area, int delta);
 

@@ -94,8 +94,6 @@ void PlannerCore::build_hierarchy() {
     if (options.hierarchy) hierarchy.build(passages, stats);
 }
 
-struct Planner::Impl : PlannerCore {};
-
 // --- Public API ------------------------------------------------------------------------------
 
 Planner::Planner(const model::AreaGraph& graph, std::shared_ptr<const CostModel> cost_model,

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "area_cells.hpp"
+#include "osmag/core/binary.hpp"
 #include "hierarchy.hpp"
 #include "landmarks.hpp"
 #include "osmag/planning/planner.hpp"
@@ -12,6 +13,11 @@
 #include "point_locator.hpp"
 
 namespace osmag::planning {
+
+/// A prepared file's sections after the graph, each a reader over its own bytes.
+struct PreparedSections {
+    BinaryReader costs, passages, landmarks, hierarchy, cells, stats;
+};
 
 struct PlannerCore {
     const model::AreaGraph* graph = nullptr;
@@ -44,11 +50,21 @@ struct PlannerCore {
     /// Planner::update.
     std::size_t update(const model::AreaGraph& next);
     void build_hierarchy();
+    /// The parts after the graph in the prepared planner file (prepared.cpp), one section
+    /// each. Loading (graph, model and options set) runs load_search, while the cells are
+    /// read beside it (AreaCells::read on sections.cells), then finish_load, which checks
+    /// the cells against the tables and rebuilds what is cheap (point index, diagnostics).
+    void save(BinaryWriter& out) const;
+    void load_search(PreparedSections& sections);
+    void finish_load(const PreparedSections& sections);
 
     /// Whether a query in `mode` uses the hierarchy.
     bool hierarchical(SearchMode mode) const {
         return mode == SearchMode::hierarchical && options.hierarchy && !hierarchy.empty();
     }
 };
+
+/// The planner's state (Planner::impl_): the core, for planner.cpp and the prepared file.
+struct Planner::Impl : PlannerCore {};
 
 }  // namespace osmag::planning

@@ -180,6 +180,15 @@ public:
     /// when the area has no table.
     std::optional<FreeSpaceOutline> free_space_outline(AreaIndex area) const;
 
+    /// The tables as the prepared planner file holds them (planning/prepared.hpp).
+    /// Precondition: computed with radius 0 (a radius's free-space components are not
+    /// stored: throws ArchiveError). O(size).
+    void save(BinaryWriter& out) const;
+    /// Reads what save() wrote for `graph` (the graph it was computed on, as loaded): every
+    /// index and size is checked (ArchiveError). The next update() reuses the tables (it
+    /// keys them on `graph` then, which must still be alive). O(size).
+    void load(BinaryReader& in, const model::AreaGraph& graph);
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -14,6 +14,11 @@
 #include "osmag/geometry/funnel.hpp"
 #include "osmag/geometry/site.hpp"
 
+namespace osmag {
+class BinaryWriter;
+class BinaryReader;
+}  // namespace osmag
+
 namespace osmag::geometry {
 
 /// A simple polygon cut into convex cells: a constrained Delaunay triangulation (CGAL)
@@ -70,9 +75,17 @@ public:
     std::optional<std::vector<LocalPoint>> shortest_path(const Site& from, std::uint32_t from_cell, const Site& to,
                                                          std::uint32_t to_cell) const;
 
+    /// The cells as the prepared planner file holds them (planning/prepared.hpp). O(n).
+    void save(BinaryWriter& out) const;
+    /// Reads what save() wrote. The arrays are checked (sizes, vertex and cell indices, the
+    /// dual tree's depths) so that no query on a corrupt file leaves them: ArchiveError.
+    /// O(n log n).
+    static ConvexCells load(BinaryReader& in);
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
+    ConvexCells();
 };
 
 }  // namespace osmag::geometry

@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,6 +20,11 @@
 #include "osmag/io/document.hpp"
 #include "osmag/model/frame.hpp"
 #include "osmag/model/levels.hpp"
+
+namespace osmag {
+class BinaryWriter;
+class BinaryReader;
+}  // namespace osmag
 
 namespace osmag::model {
 
@@ -196,6 +203,15 @@ public:
     /// Floor-to-floor height used for integer floor `floor`.
     double floor_height(int floor) const;
 
+    /// The graph as the prepared planner file holds it (planning/prepared.hpp): everything
+    /// but the document, which the caller stores (Area::way and Passage::way index its
+    /// ways). O(size).
+    void save(BinaryWriter& out) const;
+    /// Reads what save() wrote, for `document` (its ways as when saved; it must outlive the
+    /// graph). Every index is checked against its bound: a corrupt file throws
+    /// ArchiveError. The id and name indexes are rebuilt. O(size).
+    static AreaGraph load(BinaryReader& in, const io::Document& document);
+
 private:
     friend class GraphBuilder;
 
@@ -207,17 +223,27 @@ private:
     std::vector<AreaIndex> roots_, leaves_;
     std::size_t depth_ = 0;
     std::map<double, std::vector<AreaIndex>> by_level_;
-    std::unordered_map<io::ElementId, AreaIndex> area_by_way_;
-    std::unordered_map<io::ElementId, PassageIndex> passage_by_way_;
-    std::unordered_multimap<std::string, AreaIndex> area_by_osmag_id_, area_by_name_;
-    std::unordered_multimap<std::string, PassageIndex> passage_by_osmag_id_, passage_by_name_;
+    // The id and name indexes; a loaded graph builds them on first use (index_once_).
+    mutable std::unordered_map<io::ElementId, AreaIndex> area_by_way_;
+    mutable std::unordered_map<io::ElementId, PassageIndex> passage_by_way_;
+    mutable std::unordered_multimap<std::string, AreaIndex> area_by_osmag_id_, area_by_name_;
+    mutable std::unordered_multimap<std::string, PassageIndex> passage_by_osmag_id_, passage_by_name_;
+    mutable std::unordered_map<io::ElementId, std::size_t> node_by_id_;
+    std::unique_ptr<std::once_flag> index_once_;  ///< null: the indexes are built
     ReferenceStats reference_stats_;
     std::map<int, double> floor_heights_;
     double default_floor_height_ = 3.0;
     std::vector<double> all_levels_;
-    std::unordered_map<io::ElementId, std::size_t> node_by_id_;
-    std::vector<LocalPoint> node_points_;   ///< parallel to document().nodes
-    std::vector<bool> node_valid_;          ///< parallel to document().nodes
+    /// Parallel to document().nodes; a loaded graph (load()) keeps them without the nodes.
+    std::vector<LocalPoint> node_points_;
+    std::vector<bool> node_valid_;
+    std::vector<io::ElementId> node_ids_;   ///< only in a loaded graph, for save()
+
+    void save_nodes(BinaryWriter& out) const;
+    void load_nodes(BinaryReader& in);
+    /// The indexes of a loaded graph, once, on first use (thread-safe).
+    void ensure_indexes() const;
+    void index_elements() const;
 };
 
 /// "3 areas named 'X' (way/-1, way/-2, way/-3)", "1 passage with osmAG:id 'D1' (way/-9)",

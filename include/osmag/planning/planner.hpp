@@ -195,6 +195,9 @@ struct PlannerStats {
     double update_ms = 0.0;
 };
 
+struct PreparedPlanner;
+struct LoadPreparedOptions;
+
 /// Thread safety: the const member functions (locate, plan, passage_to_passage and the
 /// accessors) may be called from several threads at once on one planner, and run in
 /// parallel; the CostModel's const member functions are then called concurrently too (the
@@ -277,9 +280,25 @@ public:
     /// queries.
     void refresh_costs();
 
+    /// Writes the precomputation to `path` (planning/prepared.hpp), atomically; an existing
+    /// file is replaced only with `overwrite` (else io::WriteError). `source_map` is the
+    /// file the graph was read from (its checksum goes in), `build` the options it was
+    /// built with. The cost model must be a ProfileCostModel of a point robot (radius 0):
+    /// PreparedError::unsupported otherwise. Blocked elements are not saved. O(size).
+    void save_prepared(const std::string& path, const std::string& source_map,
+                       const model::BuildOptions& build, bool overwrite = false) const;
+    /// Loads a prepared file in one pass (memory-mapped): the planner equals the one that
+    /// was saved, query for query. Refuses, with PreparedError, a file that is not one,
+    /// from another format version, truncated, corrupt (checksum, or any index out of its
+    /// table), stale (LoadPreparedOptions::source_map changed) or prepared for another
+    /// profile or options than asked for. O(size).
+    static PreparedPlanner load_prepared(const std::string& path, const LoadPreparedOptions& options);
+    static PreparedPlanner load_prepared(const std::string& path);
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
+    Planner();
 };
 
 /// An element reference as "way/<id>".

@@ -1,0 +1,146 @@
+// A flat binary archive for osmag's own files (the prepared planner, `osmag prepare`):
+// values in the machine's byte order (the file header records it), vectors as a 64-bit
+// count then their elements, strings likewise. The reader checks every count against the
+// bytes that are left before allocating, and every index against its bound, so a
+// truncated or corrupt file is an ArchiveError, never a crash or an unbounded allocation.
+// Checksums are XXH3 (64-bit) from Debian's libxxhash.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "osmag/core/diagnostic.hpp"
+
+namespace osmag {
+
+/// A file that is not what its reader expects: truncated, corrupt, or from elsewhere.
+class ArchiveError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// XXH3 64-bit of the bytes. O(n), several GB/s.
+std::uint64_t checksum64(const void* data, std::size_t size) noexcept;
+/// Of a whole file, read in blocks. Throws ArchiveError when it cannot be read.
+std::uint64_t file_checksum(const std::string& path, std::uint64_t* size = nullptr);
+
+/// Appends values to a byte string. Only trivially copyable types go in as raw bytes.
+class BinaryWriter {
+public:
+    template <class T>
+    void put(const T& value) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>, "put_bool for bool");
+        const auto* p = reinterpret_cast<const char*>(&value);
+        bytes_.append(p, sizeof value);
+    }
+    void put_bool(bool value) { put<std::uint8_t>(value ? 1 : 0); }
+    void put_size(std::size_t value) { put<std::uint64_t>(value); }
+    void put_string(std::string_view text) {
+        put_size(text.size());
+        bytes_.append(text.data(), text.size());
+    }
+    /// Elements as raw bytes. T must have no padding (so the file's bytes are defined).
+    template <class T>
+    void put_vector(const std::vector<T>& values) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
+        put_size(values.size());
+        if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    }
+    void put_bools(const std::vector<bool>& values);
+    void put_strings(const std::vector<std::string>& values);
+    void put_diagnostics(const Diagnostics& diagnostics);
+    /// Opens a section: its four-letter tag and its length in bytes (end_section writes
+    /// it), so that a reader can take each section apart (BinaryReader::section).
+    std::size_t begin_section(const char (&tag)[5]) {
+        bytes_.append(tag, 4);
+        put<std::uint64_t>(0);
+        return bytes_.size();
+    }
+    void end_section(std::size_t opened) {
+        const std::uint64_t length = bytes_.size() - opened;
+        std::memcpy(&bytes_[opened - 8], &length, sizeof length);
+    }
+
+    const std::string& bytes() const noexcept { return bytes_; }
+    std::string& bytes() noexcept { return bytes_; }
+
+private:
+    std::string bytes_;
+};
+
+/// Reads what BinaryWriter wrote from a byte range it does not own. Every get checks the
+/// bytes left and throws ArchiveError("<context>: truncated at byte N reading …") when they
+/// are too few.
+class BinaryReader {
+public:
+    BinaryReader(const char* data, std::size_t size, std::string context)
+        : data_(data), size_(size), context_(std::move(context)) {}
+
+    template <class T>
+    T get(const char* what) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
+        need(sizeof(T), what);
+        T value;
+        std::memcpy(&value, data_ + offset_, sizeof value);
+        offset_ += sizeof value;
+        return value;
+    }
+    bool get_bool(const char* what);
+    /// A count of elements of `element_size` bytes each, refused when they cannot all be
+    /// in the rest of the file.
+    std::size_t get_count(const char* what, std::size_t element_size = 1);
+    std::string get_string(const char* what);
+    template <class T>
+    std::vector<T> get_vector(const char* what) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
+        const std::size_t n = get_count(what, sizeof(T));
+        std::vector<T> values(n);
+        if (n) std::memcpy(values.data(), data_ + offset_, n * sizeof(T));
+        offset_ += n * sizeof(T);
+        return values;
+    }
+    std::vector<bool> get_bools(const char* what);
+    std::vector<std::string> get_strings(const char* what);
+    Diagnostics get_diagnostics(const char* what);
+    /// An index below `bound` (or equal to `none` when `none_allowed`).
+    std::uint32_t get_index(std::uint32_t bound, const char* what, bool none_allowed = false);
+    /// An enum stored as its underlying integer, at most `last`.
+    template <class E>
+    E get_enum(E last, const char* what) {
+        const auto raw = get<std::uint8_t>(what);
+        if (raw > static_cast<std::uint8_t>(last)) fail(std::string("bad ") + what);
+        return static_cast<E>(raw);
+    }
+    /// The next section, which must have `tag`: a reader over its bytes alone (named
+    /// "<context> section TAG" in errors); this one moves past it.
+    BinaryReader section(const char (&tag)[5]);
+    /// Fails unless every byte was read.
+    void expect_end() const {
+        if (!at_end()) fail("unread bytes at the end of the section");
+    }
+    /// Checks that every value of `indices` is below `bound`.
+    void check_indices(const std::vector<std::uint32_t>& indices, std::uint32_t bound, const char* what,
+                       bool none_allowed = false) const;
+
+    [[noreturn]] void fail(const std::string& what) const;
+    std::size_t offset() const noexcept { return offset_; }
+    const char* data() const noexcept { return data_; }
+    std::size_t size() const noexcept { return size_; }
+    bool at_end() const noexcept { return offset_ == size_; }
+
+private:
+    void need(std::size_t bytes, const char* what) const;
+
+    const char* data_;
+    std::size_t size_;
+    std::size_t offset_ = 0;
+    std::string context_;
+};
+
+}  // namespace osmag

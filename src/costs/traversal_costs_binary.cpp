@@ -1,0 +1,138 @@
+// TraversalCosts::save / load: the cost tables in the prepared planner file
+// (planning/prepared.hpp). Point robots only: their free space is the area's polygon,
+// rebuilt when a query needs it, so nothing of CGAL's is stored.
+#include <cmath>
+
+#include "osmag/core/binary.hpp"
+#include "traversal_costs_impl.hpp"
+
+namespace osmag::costs {
+
+namespace {
+
+void put_costs(BinaryWriter& out, const AreaCosts& c) {
+    out.put(c.area);
+    out.put_vector(c.passages);
+    out.put_vector(c.crossing_points);
+    out.put_vector(c.crossing_sites);
+    out.put_strings(c.passage_status);
+    out.put_vector(c.matrix);
+    out.put_vector(c.reasons);
+    out.put_diagnostics(c.problems);
+    out.put_bool(c.paths != nullptr);
+    if (c.paths) {
+        out.put_size(c.paths->size());
+        for (const auto& path : *c.paths) out.put_vector(path);
+    }
+}
+
+AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
+    AreaCosts c;
+    const auto areas = static_cast<std::uint32_t>(graph.areas().size());
+    c.area = in.get_index(areas, "cost table area");
+    c.passages = in.get_vector<PassageIndex>("cost table passages");
+    in.check_indices(c.passages, static_cast<std::uint32_t>(graph.passages().size()), "cost table passage");
+    if (c.passages != unique_passages(graph.area(c.area))) in.fail("cost table passages differ from the area's");
+    c.crossing_points = in.get_vector<LocalPoint>("crossing points");
+    c.crossing_sites = in.get_vector<Site>("crossing sites");
+    c.passage_status = in.get_strings("passage status");
+    c.matrix = in.get_vector<double>("cost matrix");
+    c.reasons = in.get_vector<std::uint8_t>("reasons");
+    const std::size_t n = c.passages.size();
+    if (c.crossing_points.size() != n || c.crossing_sites.size() != n || c.passage_status.size() != n ||
+        c.matrix.size() != n * n || c.reasons.size() != n * n)
+        in.fail("cost table of area " + std::to_string(c.area) + " has the wrong sizes");
+    for (const auto r : c.reasons)
+        if (r >= 8) in.fail("unknown reason number");
+    for (const double m : c.matrix)
+        if (std::isnan(m) || m < 0) in.fail("cost matrix entry not a length");
+    c.problems = in.get_diagnostics("cost problems");
+    if (in.get_bool("stored paths")) {
+        std::vector<std::vector<LocalPoint>> paths(in.get_count("stored paths", 8));
+        if (paths.size() != n * n) in.fail("stored paths: wrong count");
+        for (auto& path : paths) path = in.get_vector<LocalPoint>("stored path");
+        c.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths));
+    }
+    return c;
+}
+
+// The view holds the costs (its area and passages are the current graph's after an update).
+void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view) {
+    put_costs(out, view);
+    out.put_vector(r.sites);
+    out.put_vector(r.site_planner);
+    out.put_bool(r.rebuild);
+    out.put_vector(r.polygon);
+    out.put_vector(r.outline);
+    out.put_bool(r.outline_simple);
+}
+
+std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::AreaGraph& graph, AreaCosts& view) {
+    auto r = std::make_shared<AreaResult>();
+    view = get_costs(in, graph);
+    r->sites = in.get_vector<Site>("sites");
+    r->site_planner = in.get_vector<int>("site planners");
+    r->rebuild = in.get_bool("rebuild");
+    r->polygon = in.get_vector<LocalPoint>("free-space polygon");
+    r->outline = in.get_vector<LocalPoint>("free-space outline");
+    r->outline_simple = in.get_bool("outline simple");
+    const std::size_t n = view.size();
+    if (r->sites.size() != n || r->site_planner.size() != n) in.fail("per-passage tables of the wrong size");
+    // Without a radius there is one planner (rebuilt from the polygon) or none.
+    for (const int k : r->site_planner)
+        if (k < -1 || k >= static_cast<int>(r->planner_count())) in.fail("site planner out of range");
+    for (const auto& site : r->sites)
+        if (!(site.t >= 0.0 && site.t <= 1.0)) in.fail("site parameter outside [0, 1]");
+    return r;
+}
+
+}  // namespace
+
+void TraversalCosts::save(BinaryWriter& out) const {
+    if (impl_->options.radius != 0.0)
+        throw ArchiveError("costs with a robot radius cannot be stored (only a point robot's can)");
+    out.put(impl_->options.radius);
+    out.put(impl_->options.snap_distance);
+    out.put_size(impl_->options.store_paths_max_passages);
+    out.put_size(impl_->areas.size());
+    for (std::size_t k = 0; k < impl_->results.size(); ++k) put_result(out, *impl_->results[k], impl_->areas[k]);
+    const CostStats& s = impl_->stats;
+    for (const std::size_t n : {s.areas, s.areas_with_pairs, s.pairs, s.unreachable_pairs, s.recomputed, s.reused})
+        out.put_size(n);
+    out.put_size(s.unreachable_by_reason.size());
+    for (const auto& [code, n] : s.unreachable_by_reason) out.put_string(code), out.put_size(n);
+}
+
+void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
+    Impl next;
+    next.options.radius = in.get<double>("radius");
+    next.options.snap_distance = in.get<double>("snap distance");
+    next.options.store_paths_max_passages = in.get<std::uint64_t>("stored paths");
+    if (next.options.radius != 0.0) in.fail("costs with a radius");
+    const std::size_t count = in.get_count("cost tables");
+    next.areas.reserve(count);
+    next.results.reserve(count);
+    next.by_area.reserve(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        AreaCosts view;
+        auto result = get_result(in, graph, view);
+        const auto& a = graph.area(view.area);
+        if (!a.is_leaf() || !model::is_free_space(a.type) || !next.by_area.emplace(view.area, k).second)
+            in.fail("cost table for an area that has none");
+        next.areas.push_back(std::move(view));
+        next.results.push_back(std::move(result));
+    }
+    next.unkeyed = &graph;
+    CostStats& s = next.stats;
+    for (std::size_t* n : {&s.areas, &s.areas_with_pairs, &s.pairs, &s.unreachable_pairs, &s.recomputed, &s.reused})
+        *n = in.get<std::uint64_t>("cost counts");
+    const std::size_t reasons = in.get_count("reason counts", 16);
+    for (std::size_t k = 0; k < reasons; ++k) {
+        std::string code = in.get_string("reason");
+        s.unreachable_by_reason[std::move(code)] = in.get<std::uint64_t>("reason count");
+    }
+    in.expect_end();
+    *impl_ = std::move(next);
+}
+
+}  // namespace osmag::costs

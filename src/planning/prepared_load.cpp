@@ -1,0 +1,274 @@
+// Reading the prepared planner file: the file mapped once, the header checked (magic,
+// version, byte order, size, payload checksum), the INFO section checked against what
+// the caller asks for (source map, profile, options), then the sections in order.
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <optional>
+
+#include "osmag/core/binary.hpp"
+#include "osmag/planning/prepared.hpp"
+#include "planner_core.hpp"
+#include "prepared_format.hpp"
+
+namespace osmag::planning {
+
+namespace {
+
+constexpr const auto& magic = prepared_magic;
+constexpr std::size_t prefix_size = prepared_prefix_size;
+
+using Kind = PreparedError::Kind;
+
+/// A read-only mapping of a whole file (MAP_POPULATE: read in one pass).
+class MappedFile {
+public:
+    /// `populate`: read the whole file in now (MAP_POPULATE), for a reader of all of it.
+    MappedFile(const std::string& path, bool populate) {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) throw PreparedError(Kind::unreadable, path + ": " + std::strerror(errno));
+        struct stat st {};
+        if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+            ::close(fd);
+            throw PreparedError(Kind::unreadable, path + ": not a regular file");
+        }
+        size_ = static_cast<std::size_t>(st.st_size);
+        if (size_ > 0) {
+            void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
+            if (p == MAP_FAILED) {
+                ::close(fd);
+                throw PreparedError(Kind::unreadable, path + ": cannot be mapped: " + std::strerror(errno));
+            }
+            data_ = static_cast<const char*>(p);
+        }
+        ::close(fd);
+    }
+    ~MappedFile() {
+        if (data_) ::munmap(const_cast<char*>(data_), size_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    const char* data() const noexcept { return data_; }
+    std::size_t size() const noexcept { return size_; }
+    /// Drops the pages wholly inside what `section` read from memory (they are the page
+    /// cache's: reading them again would fault them back in), so that the mapping and
+    /// the structures read from it are not both resident at the peak.
+    void release(const BinaryReader& section) const {
+        const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+        const auto begin = reinterpret_cast<std::uintptr_t>(section.data());
+        const auto first = (begin + page - 1) / page * page, last = (begin + section.size()) / page * page;
+        if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+    }
+
+private:
+    const char* data_ = nullptr;
+    std::size_t size_ = 0;
+};
+
+template <class T>
+T read_at(const char* data, std::size_t offset) {
+    T value;
+    std::memcpy(&value, data + offset, sizeof value);
+    return value;
+}
+
+/// The prefix checked; returns the payload's size.
+std::uint64_t check_prefix(const std::string& path, const char* data, std::size_t size) {
+    if (size < sizeof magic || std::memcmp(data, magic, sizeof magic) != 0)
+        throw PreparedError(Kind::not_prepared, path + ": not a prepared planner file (run osmag prepare MAP)");
+    if (size < prefix_size) throw PreparedError(Kind::truncated, path + ": truncated in the header");
+    const auto version = read_at<std::uint32_t>(data, 8);
+    if (read_at<std::uint32_t>(data, 12) != prepared_byte_order_mark)
+        throw PreparedError(Kind::version, path + ": written on a machine of another byte order; run osmag prepare again");
+    if (version != prepared_format_version)
+        throw PreparedError(Kind::version, path + ": prepared file format " + std::to_string(version) +
+                                               ", this osmag reads format " + std::to_string(prepared_format_version) +
+                                               "; run osmag prepare again");
+    const auto payload = read_at<std::uint64_t>(data, 16);
+    if (payload > size - prefix_size)
+        throw PreparedError(Kind::truncated, path + ": truncated: " + std::to_string(size) + " bytes, the header says " +
+                                                 std::to_string(prefix_size + payload) + "; run osmag prepare again");
+    if (payload < size - prefix_size)
+        throw PreparedError(Kind::corrupt, path + ": " + std::to_string(size - prefix_size - payload) +
+                                               " bytes after the end the header gives");
+    return payload;
+}
+
+std::string hex(std::uint64_t value) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+    return text;
+}
+
+void check_source(const std::string& path, const PreparedInfo& info, const std::string& source_map) {
+    std::uint64_t size = 0, checksum = 0;
+    try {
+        checksum = file_checksum(source_map, &size);
+    } catch (const ArchiveError& e) {
+        throw PreparedError(Kind::unreadable, e.what());
+    }
+    if (size != info.source_size || checksum != info.source_checksum)
+        throw PreparedError(Kind::stale, path + " is stale: " + source_map + " changed since it was prepared (XXH3 " +
+                                             hex(checksum) + ", prepared from " + hex(info.source_checksum) +
+                                             "); run osmag prepare again");
+}
+
+void check_request(const std::string& path, const PreparedInfo& info, const LoadPreparedOptions& request) {
+    const Profile& profile = request.profile ? *request.profile : info.profile;
+    const PlannerOptions& options = request.expect_options ? *request.expect_options : info.options;
+    if (prepared_options_checksum(profile, options, info.build) == info.options_checksum) return;
+    const bool same_profile = prepared_options_checksum(profile, info.options, info.build) == info.options_checksum;
+    throw PreparedError(Kind::mismatch,
+                        path + " was prepared " +
+                            (same_profile ? std::string("with other planner options (hierarchy, landmarks, dead ends)")
+                                          : "for profile '" + info.profile.name + "', not for '" + profile.name +
+                                                "' (or its fields differ)") +
+                            "; run osmag prepare with the profile and options to use");
+}
+
+/// A reader over the payload (after the prefix, which is checked).
+BinaryReader payload_reader(const std::string& path, const MappedFile& file) {
+    check_prefix(path, file.data(), file.size());
+    return BinaryReader(file.data() + prefix_size, file.size() - prefix_size, path);
+}
+
+PreparedInfo parse_info(const std::string& path, const MappedFile& file, BinaryReader& payload) {
+    PreparedInfo info;
+    info.payload_size = read_at<std::uint64_t>(file.data(), 16);
+    info.payload_checksum = read_at<std::uint64_t>(file.data(), 24);
+    try {
+        BinaryReader in = payload.section("INFO");
+        get_info_section(in, info);
+        in.expect_end();
+    } catch (const ArchiveError& e) {
+        throw PreparedError(Kind::corrupt, std::string(e.what()) + "; run osmag prepare again");
+    }
+    (void)path;
+    return info;
+}
+
+std::string source_to_check(const PreparedInfo& info, const LoadPreparedOptions& options) {
+    if (!options.source_map.empty()) return options.source_map;
+    std::error_code error;
+    if (options.check_recorded_source && std::filesystem::is_regular_file(info.source_path, error))
+        return info.source_path;
+    return {};
+}
+
+PlannerOptions loaded_options(const PreparedInfo& info, const LoadPreparedOptions& options) {
+    PlannerOptions o = info.options;
+    if (const auto& q = options.query_options) {
+        o.refine = q->refine;
+        o.snap_distance_m = q->snap_distance_m;
+        o.lazy_joins = q->lazy_joins;
+        o.funnel = q->funnel;
+        o.threads = q->threads;
+    }
+    return o;
+}
+
+/// What went wrong while reading, as a PreparedError.
+[[noreturn]] void rethrow_prepared(const std::exception_ptr& error, const std::string& path) {
+    try {
+        std::rethrow_exception(error);
+    } catch (const PreparedError&) {
+        throw;
+    } catch (const ArchiveError& e) {
+        throw PreparedError(Kind::corrupt, std::string(e.what()) + "; run osmag prepare again");
+    } catch (const ProfileError& e) {
+        throw PreparedError(Kind::corrupt, path + ": its profile is invalid: " + e.what());
+    }
+}
+
+}  // namespace
+
+bool is_prepared_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[sizeof magic] = {};
+    return in.read(head, sizeof head) && std::memcmp(head, magic, sizeof magic) == 0;
+}
+
+PreparedInfo read_prepared_info(const std::string& path) {
+    const MappedFile file(path, false);
+    BinaryReader payload = payload_reader(path, file);
+    return parse_info(path, file, payload);
+}
+
+Planner::Planner() : impl_(std::make_unique<Impl>()) {}
+
+PreparedPlanner Planner::load_prepared(const std::string& path) { return load_prepared(path, {}); }
+
+// The graph and the search tables are read on this thread; beside them, on a second one,
+// the checksums (the payload's, the source map's), the document's ways and the cells.
+// Every section is checked on its own (bounds, indices), so reading before the checksum
+// is known is safe; a checksum mismatch is reported in preference to what it caused.
+PreparedPlanner Planner::load_prepared(const std::string& path, const LoadPreparedOptions& options) {
+    const MappedFile file(path, true);
+    BinaryReader payload = payload_reader(path, file);
+    PreparedPlanner out;
+    out.info = parse_info(path, file, payload);
+    check_request(path, out.info, options);
+    const std::string source = source_to_check(out.info, options);
+    out.source_checked = !source.empty();
+    out.map = std::make_unique<model::Map>();
+    out.map->path = path;
+    Planner planner;
+    PlannerCore& core = *planner.impl_;
+    std::optional<BinaryReader> document, graph;
+    std::optional<PreparedSections> sections;
+    try {
+        document = payload.section("DOCU");
+        graph = payload.section("GRPH");
+        sections = PreparedSections{payload.section("COST"), payload.section("PGRF"), payload.section("LAND"),
+                                    payload.section("HIER"), payload.section("CELL"), payload.section("STAT")};
+        payload.expect_end();
+        read_document_header(*document, out.map->document);
+        core.graph = &out.map->graph;
+        core.model = make_cost_model(out.info.profile);
+        core.options = loaded_options(out.info, options);
+    } catch (...) {
+        rethrow_prepared(std::current_exception(), path);
+    }
+    auto side = std::async(std::launch::async, [&] {
+        if (options.verify_checksum && checksum64(file.data() + prefix_size, out.info.payload_size) != out.info.payload_checksum)
+            throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
+        if (!source.empty()) check_source(path, out.info, source);
+        read_document_ways(*document, out.map->document);
+        file.release(*document);
+        core.cells.read(sections->cells);
+        file.release(sections->cells);
+    });
+    std::exception_ptr failed;
+    try {
+        out.map->graph = model::AreaGraph::load(*graph, out.map->document);
+        file.release(*graph);
+        core.load_search(*sections);
+        file.release(sections->costs);
+        file.release(sections->passages);
+    } catch (...) {
+        failed = std::current_exception();
+    }
+    try {
+        side.get();
+    } catch (...) {
+        rethrow_prepared(std::current_exception(), path);
+    }
+    if (failed) rethrow_prepared(failed, path);
+    try {
+        core.finish_load(*sections);
+    } catch (...) {
+        rethrow_prepared(std::current_exception(), path);
+    }
+    out.planner = std::make_unique<Planner>(std::move(planner));
+    return out;
+}
+
+}  // namespace osmag::planning

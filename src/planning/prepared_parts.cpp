@@ -1,0 +1,188 @@
+// The planner's parts in the prepared planner file (prepared.cpp): what the passage graph,
+// the landmarks, the hierarchy and the convex cells computed, read back with every index
+// checked against the tables it points into, so that no query on a loaded planner leaves
+// them. The point locator and the passage graph's per-area facts are rebuilt instead
+// (O(n), no geometry).
+#include <cmath>
+
+#include "area_cells.hpp"
+#include "hierarchy.hpp"
+#include "landmarks.hpp"
+#include "osmag/core/binary.hpp"
+#include "passage_graph.hpp"
+
+namespace osmag::planning {
+
+namespace {
+
+static_assert(sizeof(PassageEdge) == 24, "PassageEdge is stored as raw bytes: no padding");
+static_assert(sizeof(Summary::Step) == 16, "Summary::Step is stored as raw bytes: no padding");
+
+template <class T>
+void check_size(BinaryReader& in, const std::vector<T>& values, std::size_t expected, const char* what) {
+    if (values.size() != expected) in.fail(std::string(what) + ": wrong size");
+}
+
+}  // namespace
+
+// --- Passage graph ----------------------------------------------------------------------
+
+void PassageGraph::save(BinaryWriter& out) const {
+    out.put_bools(allowed);
+    out.put_vector(component);
+    out.put_vector(component_size_of);
+    out.put_bools(usable);
+    out.put_vector(penalty);
+    out.put_vector(passage_seconds);
+    out.put_vector(dead_end);
+    out.put_vector(edge_begin);
+    out.put_vector(edges);
+    out.put(lower_bound);
+}
+
+void PassageGraph::load(BinaryReader& in) {
+    const std::size_t na = table.size(), np = crossing.size();
+    allowed = in.get_bools("allowed areas");
+    component = in.get_vector<std::uint32_t>("components");
+    component_size_of = in.get_vector<std::size_t>("component sizes");
+    usable = in.get_bools("usable passages");
+    penalty = in.get_vector<double>("penalties");
+    passage_seconds = in.get_vector<double>("passage times");
+    dead_end = in.get_vector<char>("dead ends");
+    edge_begin = in.get_vector<std::uint32_t>("edge offsets");
+    edges = in.get_vector<PassageEdge>("edges");
+    lower_bound = in.get<double>("lower bound");
+    check_size(in, allowed, na, "allowed areas");
+    check_size(in, component, na, "components");
+    check_size(in, usable, np, "usable passages");
+    check_size(in, penalty, np, "penalties");
+    check_size(in, passage_seconds, np, "passage times");
+    check_size(in, dead_end, np, "dead ends");
+    check_size(in, edge_begin, np + 1, "edge offsets");
+    if (!(lower_bound >= 0.0) || !std::isfinite(lower_bound)) in.fail("lower bound not a cost");
+    for (std::size_t a = 0; a < na; ++a)
+        if (component[a] != none ? component[a] >= component_size_of.size() : table[a] != nullptr)
+            in.fail("component of area " + std::to_string(a) + " out of range");
+    if (edge_begin.front() != 0 || edge_begin.back() != edges.size()) in.fail("edge offsets do not cover the edges");
+    for (PassageIndex u = 0; u < np; ++u) {
+        if (edge_begin[u] > edge_begin[u + 1]) in.fail("edge offsets not ascending");
+        for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
+            const PassageEdge& edge = edges[e];
+            const auto* t = edge.area < na ? table[edge.area] : nullptr;
+            // The edge joins u and `to` through positions i and j of its area's table.
+            if (!t || edge.to >= np || edge.i >= t->size() || edge.j >= t->size() || t->passages[edge.i] != u ||
+                t->passages[edge.j] != edge.to || !(edge.cost >= 0.0))
+                in.fail("edge " + std::to_string(e) + " does not match its area's cost table");
+        }
+    }
+    in.expect_end();
+}
+
+// --- Landmarks --------------------------------------------------------------------------
+
+void Landmarks::save(BinaryWriter& out) const {
+    out.put_vector(landmarks_);
+    out.put_vector(cost_);
+}
+
+void Landmarks::load(BinaryReader& in, const PassageGraph& passages) {
+    landmarks_ = in.get_vector<PassageIndex>("landmarks");
+    cost_ = in.get_vector<double>("landmark costs");
+    const std::size_t np = passages.crossing.size();
+    in.check_indices(landmarks_, static_cast<std::uint32_t>(np), "landmark");
+    if (cost_.size() != np * landmarks_.size()) in.fail("landmark costs: wrong size");
+    in.expect_end();
+}
+
+// --- Hierarchy --------------------------------------------------------------------------
+
+void Hierarchy::save(BinaryWriter& out) const {
+    out.put_size(summaries_.size());
+    for (const auto& s : summaries_) {
+        out.put_bool(s.valid);
+        out.put_vector(s.boundary);
+        out.put_vector(s.cost);
+        out.put_vector(s.offset);
+        out.put_vector(s.hops);
+    }
+}
+
+void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
+    const std::size_t na = passages.table.size();
+    const auto np = static_cast<std::uint32_t>(passages.crossing.size());
+    std::vector<Summary> summaries(in.get_count("summaries", 33));
+    if (!summaries.empty() && summaries.size() != na) in.fail("summaries: wrong size");
+    for (auto& s : summaries) {
+        s.valid = in.get_bool("summary");
+        s.boundary = in.get_vector<PassageIndex>("boundary");
+        s.cost = in.get_vector<double>("boundary costs");
+        s.offset = in.get_vector<std::uint32_t>("boundary routes");
+        s.hops = in.get_vector<Summary::Step>("boundary steps");
+        in.check_indices(s.boundary, np, "boundary passage");
+        if (!std::is_sorted(s.boundary.begin(), s.boundary.end())) in.fail("boundary not sorted");
+        const std::size_t nb = s.boundary.size();
+        if (s.cost.size() != nb * nb || s.offset.size() != (s.valid ? nb * nb + 1 : s.offset.size()))
+            in.fail("summary tables: wrong size");
+        for (std::size_t k = 0; k + 1 < s.offset.size(); ++k)
+            if (s.offset[k] > s.offset[k + 1]) in.fail("summary routes not ascending");
+        if (!s.offset.empty() && (s.offset.front() != 0 || s.offset.back() != s.hops.size()))
+            in.fail("summary routes do not cover the steps");
+    }
+    // A step goes through a leaf's table or a child summary's boundary; a summary's steps
+    // use only its children, so expand() recurses down the (acyclic) hierarchy.
+    for (AreaIndex a = 0; a < summaries.size(); ++a)
+        for (const auto& step : summaries[a].hops) {
+            const bool inside = step.via < na && step.to < np && passages.graph->area(step.via).parent == a;
+            const std::size_t limit = !inside ? 0
+                                      : passages.table[step.via] ? passages.table[step.via]->size()
+                                      : summaries[step.via].valid ? summaries[step.via].boundary.size()
+                                                                  : 0;
+            if (step.i >= limit || step.j >= limit) in.fail("summary step of area " + std::to_string(a) + " out of range");
+        }
+    in.expect_end();
+    summaries_ = std::move(summaries);
+}
+
+// --- Convex cells ---------------------------------------------------------------------
+
+void AreaCells::save(BinaryWriter& out) const {
+    out.put_size(tables_.size());
+    for (std::size_t a = 0; a < tables_.size(); ++a) {
+        out.put_bool(tables_[a] != nullptr);
+        if (tables_[a]) tables_[a]->save(out);
+        out.put_vector(crossing_cell_[a]);
+        out.put_vector(inputs_[a]);
+        out.put(way_ids_[a]);
+    }
+}
+
+void AreaCells::read(BinaryReader& in) {
+    const std::size_t na = in.get_count("cell tables", 17);
+    tables_.clear();
+    tables_.resize(na);
+    crossing_cell_.assign(na, {});
+    inputs_.assign(na, {});
+    way_ids_.assign(na, 0);
+    for (std::size_t a = 0; a < na; ++a) {
+        if (in.get_bool("cells")) tables_[a] = std::make_unique<geometry::ConvexCells>(geometry::ConvexCells::load(in));
+        crossing_cell_[a] = in.get_vector<std::int32_t>("crossing cells");
+        inputs_[a] = in.get_vector<LocalPoint>("cell inputs");
+        way_ids_[a] = in.get<io::ElementId>("cell way");
+        const std::size_t cells = tables_[a] ? tables_[a]->cell_count() : 0;
+        for (const auto c : crossing_cell_[a])
+            if (c < -1 || c >= static_cast<std::int64_t>(cells)) in.fail("crossing cell out of range");
+    }
+    in.expect_end();
+}
+
+void AreaCells::check(const BinaryReader& in, const PassageGraph& passages) {
+    passages_ = &passages;
+    const std::size_t na = tables_.size();
+    if (na != 0 && na != passages.table.size()) in.fail("cell tables: wrong size");
+    for (std::size_t a = 0; a < na; ++a) {
+        if (tables_[a] && !passages.table[a]) in.fail("cells for an area without a cost table");
+        if (tables_[a] && crossing_cell_[a].size() != passages.table[a]->size()) in.fail("crossing cells: wrong size");
+    }
+}
+
+}  // namespace osmag::planning

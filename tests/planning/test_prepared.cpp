@@ -1,0 +1,282 @@
+// The prepared planner file (osmag prepare): a loaded planner answers every query exactly
+// as the planner that was saved, on the real map and on generated campuses; saving the
+// loaded planner again gives the same bytes; stale, foreign, truncated and corrupt files
+// are refused with their kind; flipped bytes behind the checksum never crash the reader.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <random>
+
+#include "generator/map_generator.hpp"
+#include "osmag/io/writer.hpp"
+#include "osmag/model/map.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/prepared.hpp"
+#include "osmag/planning/profile.hpp"
+#include "planning_support.hpp"
+#include "support/support.hpp"
+
+using namespace osmag;
+using planning::PlacePoint;
+using planning::PreparedError;
+
+namespace {
+
+std::shared_ptr<const planning::CostModel> model_of(const char* profile) {
+    return planning::make_cost_model(*planning::builtin_profile(profile));
+}
+
+std::string generated_map(const mapgen::Layout& layout, const std::string& name) {
+    const std::string path = test::temp_dir() + "/" + name;
+    io::write_file(mapgen::generate_map(layout).document, path);
+    return path;
+}
+
+std::vector<PlacePoint> places(const planning::Planner& planner, std::size_t count, unsigned seed) {
+    std::mt19937 random(seed);
+    std::vector<PlacePoint> points;
+    for (std::size_t k = 0; k < count; ++k) points.push_back(test::random_place(planner.graph(), planner, random));
+    return points;
+}
+
+// Every field a caller sees, compared exactly (the loaded planner is the same bits).
+void check_same_result(const planning::PlanResult& a, const planning::PlanResult& b) {
+    REQUIRE(a.found == b.found);
+    CHECK(a.reason == b.reason);
+    CHECK(a.message == b.message);
+    CHECK(a.cost == b.cost);
+    CHECK(a.length_m == b.length_m);
+    CHECK(a.unrefined_length_m == b.unrefined_length_m);
+    CHECK(a.time_s == b.time_s);
+    CHECK(a.areas == b.areas);
+    CHECK(a.passages == b.passages);
+    CHECK(a.expanded == b.expanded);
+    CHECK(a.refinement == b.refinement);
+    REQUIRE(a.path.size() == b.path.size());
+    for (std::size_t k = 0; k < a.path.size(); ++k) {
+        CHECK(a.path[k].x == b.path[k].x);
+        CHECK(a.path[k].y == b.path[k].y);
+        CHECK(a.path[k].z == b.path[k].z);
+    }
+}
+
+void check_same_planner(const planning::Planner& built, const planning::Planner& loaded, std::size_t queries) {
+    CHECK(loaded.stats().leaf_areas == built.stats().leaf_areas);
+    CHECK(loaded.stats().edges == built.stats().edges);
+    CHECK(loaded.stats().boundary_pairs == built.stats().boundary_pairs);
+    CHECK(loaded.stats().cell_areas == built.stats().cell_areas);
+    CHECK(loaded.diagnostics().size() == built.diagnostics().size());
+    CHECK(loaded.costs().stats().pairs == built.costs().stats().pairs);
+    const auto points = places(built, 2 * queries, 7);
+    for (std::size_t k = 0; k + 1 < points.size(); k += 2) {
+        INFO("query " << k / 2);
+        for (const auto mode : {planning::SearchMode::hierarchical, planning::SearchMode::flat})
+            check_same_result(built.plan(points[k], points[k + 1], mode), loaded.plan(points[k], points[k + 1], mode));
+    }
+    const std::vector<PlacePoint> some(points.begin(), points.begin() + 12);
+    const auto a = built.table(some, some), b = loaded.table(some, some);
+    REQUIRE(a.cells.size() == b.cells.size());
+    for (std::size_t k = 0; k < a.cells.size(); ++k) CHECK(a.cells[k].cost == b.cells[k].cost);
+    const auto ga = built.route_graph(), gb = loaded.route_graph();
+    CHECK(ga.nodes.size() == gb.nodes.size());
+    CHECK(ga.edges.size() == gb.edges.size());
+}
+
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+PreparedError::Kind refusal(const std::string& path, const planning::LoadPreparedOptions& options = {}) {
+    try {
+        planning::Planner::load_prepared(path, options);
+    } catch (const PreparedError& e) {
+        INFO(e.what());
+        return e.kind();
+    }
+    FAIL("loaded " << path);
+    return PreparedError::Kind::unreadable;
+}
+
+/// A prepared file of the 2 × 2 × 3 generated grid (pedestrian), with its source map.
+struct SmallPrepared {
+    std::string map_path = generated_map({2, 2, 3}, "small.osm");
+    std::string path = test::temp_dir() + "/small.osmagp";
+    SmallPrepared() {
+        const auto map = model::Map::load(map_path);
+        planning::Planner(map->graph, model_of("pedestrian")).save_prepared(path, map_path, {});
+    }
+};
+
+}  // namespace
+
+TEST_CASE("prepared planner: the real map loads back query for query", "[planning][prepared][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
+    const auto map = model::Map::load(path);
+    const planning::Planner built(map->graph, model_of("pedestrian"));
+    const std::string file = test::temp_dir() + "/real.osmagp";
+    built.save_prepared(file, path, {});
+    planning::LoadPreparedOptions options;
+    options.source_map = path;
+    const auto loaded = planning::Planner::load_prepared(file, options);
+    CHECK(loaded.info.profile.name == "pedestrian");
+    CHECK(loaded.map->graph.areas().size() == map->graph.areas().size());
+    CHECK(loaded.map->graph.passages().size() == map->graph.passages().size());
+    CHECK(loaded.map->document.nodes.empty());
+    CHECK(loaded.map->document.ways.size() == map->document.ways.size());
+    // The real map's dead ends, as when built from the XML (test_real_map.cpp).
+    CHECK(loaded.planner->diagnostics().count("plan.passage_dead_end") == 56);
+    CHECK(loaded.planner->diagnostics().count("plan.passage_unusable") == 4);
+    check_same_planner(built, *loaded.planner, 150);
+    // Names and references resolve as on the XML's graph; blocking works on the loaded one.
+    const auto& first = map->graph.passages().front();
+    CHECK(loaded.map->graph.resolve_element(first.ref().str()).passages == std::vector<model::PassageIndex>{0});
+    CHECK(loaded.map->graph.node_point(first.node_ids.front()) == map->graph.node_point(first.node_ids.front()));
+    // Saving the loaded planner gives the same file, byte for byte.
+    const std::string again = test::temp_dir() + "/real-again.osmagp";
+    loaded.planner->save_prepared(again, path, {});
+    CHECK(file_bytes(again) == file_bytes(file));
+}
+
+TEST_CASE("prepared planner: generated campus, every profile, update after load", "[planning][prepared]") {
+    const std::string path = generated_map({3, 3, 4}, "campus.osm");
+    const auto map = model::Map::load(path);
+    for (const char* profile : {"pedestrian", "wheeled", "legged"}) {
+        INFO(profile);
+        const planning::Planner built(map->graph, model_of(profile));
+        const std::string file = test::temp_dir() + "/campus-" + profile + ".osmagp";
+        built.save_prepared(file, path, {});
+        planning::LoadPreparedOptions options;
+        options.profile = planning::builtin_profile(profile);
+        auto loaded = planning::Planner::load_prepared(file, options);
+        check_same_planner(built, *loaded.planner, 60);
+        // The costs' cache is keyed again: an update to the same map recomputes nothing.
+        const auto same = model::Map::load(path);
+        CHECK(loaded.planner->update(same->graph) == 0);
+        check_same_planner(built, *loaded.planner, 10);
+        // And a planner saved after an update loads back the same (its tables now index
+        // the new graph).
+        const std::string updated = test::temp_dir() + "/updated.osmagp";
+        loaded.planner->save_prepared(updated, path, {});
+        check_same_planner(built, *planning::Planner::load_prepared(updated).planner, 10);
+    }
+}
+
+TEST_CASE("prepared planner: refusals name their kind", "[planning][prepared]") {
+    const SmallPrepared small;
+    const std::string bytes = file_bytes(small.path);
+    const std::string dir = test::temp_dir();
+    SECTION("not a prepared file") { CHECK(refusal(small.map_path) == PreparedError::Kind::not_prepared); }
+    SECTION("missing") { CHECK(refusal(dir + "/absent.osmagp") == PreparedError::Kind::unreadable); }
+    SECTION("truncated") {
+        write_bytes(dir + "/cut.osmagp", bytes.substr(0, bytes.size() / 2));
+        CHECK(refusal(dir + "/cut.osmagp") == PreparedError::Kind::truncated);
+        write_bytes(dir + "/cut.osmagp", bytes.substr(0, 20));
+        CHECK(refusal(dir + "/cut.osmagp") == PreparedError::Kind::truncated);
+    }
+    SECTION("a byte changed") {
+        std::string changed = bytes;
+        changed[changed.size() / 2] = static_cast<char>(changed[changed.size() / 2] ^ 0x10);
+        write_bytes(dir + "/changed.osmagp", changed);
+        CHECK(refusal(dir + "/changed.osmagp") == PreparedError::Kind::corrupt);
+        write_bytes(dir + "/longer.osmagp", bytes + "x");
+        CHECK(refusal(dir + "/longer.osmagp") == PreparedError::Kind::corrupt);
+    }
+    SECTION("another format version") {
+        std::string other = bytes;
+        other[8] = 2;
+        write_bytes(dir + "/v2.osmagp", other);
+        CHECK(refusal(dir + "/v2.osmagp") == PreparedError::Kind::version);
+    }
+    SECTION("the map changed since") {
+        planning::LoadPreparedOptions options;
+        options.source_map = dir + "/edited.osm";
+        std::string xml = file_bytes(small.map_path);
+        xml.insert(xml.find("<way"), "<!-- edited -->\n");
+        write_bytes(options.source_map, xml);
+        CHECK(refusal(small.path, options) == PreparedError::Kind::stale);
+        options.source_map = small.map_path;
+        CHECK(planning::Planner::load_prepared(small.path, options).source_checked);
+        // The recorded source (the map it was prepared from) is found and checked.
+        planning::LoadPreparedOptions recorded;
+        recorded.check_recorded_source = true;
+        CHECK(planning::Planner::load_prepared(small.path, recorded).source_checked);
+        CHECK_FALSE(planning::Planner::load_prepared(small.path).source_checked);
+        write_bytes(small.map_path, xml);
+        CHECK(refusal(small.path, recorded) == PreparedError::Kind::stale);
+    }
+    SECTION("another profile or other options") {
+        planning::LoadPreparedOptions options;
+        options.profile = planning::builtin_profile("wheeled");
+        CHECK(refusal(small.path, options) == PreparedError::Kind::mismatch);
+        options.profile.reset();
+        options.expect_options = planning::PlannerOptions{};
+        options.expect_options->landmarks = 4;
+        CHECK(refusal(small.path, options) == PreparedError::Kind::mismatch);
+        options.expect_options->landmarks = 8;
+        options.expect_options->refine = false;  // a query option: not compared
+        CHECK(planning::Planner::load_prepared(small.path, options).planner != nullptr);
+        options.query_options = planning::PlannerOptions{};
+        options.query_options->refine = false;
+        const auto unrefined = planning::Planner::load_prepared(small.path, options);
+        const auto points = places(*unrefined.planner, 2, 3);
+        const auto r = unrefined.planner->plan(points[0], points[1]);
+        CHECK(r.refinement == planning::Refinement::none);
+        CHECK(r.length_m == r.unrefined_length_m);
+    }
+    SECTION("the header alone") {
+        const auto info = planning::read_prepared_info(small.path);
+        CHECK(info.format_version == planning::prepared_format_version);
+        CHECK(info.profile.name == "pedestrian");
+        CHECK(info.source_checksum != 0);
+        CHECK(planning::is_prepared_file(small.path));
+        CHECK_FALSE(planning::is_prepared_file(small.map_path));
+    }
+}
+
+TEST_CASE("prepared planner: a robot radius or another cost model is not prepared", "[planning][prepared]") {
+    const std::string path = generated_map({1, 1, 2}, "tiny.osm");
+    const auto map = model::Map::load(path);
+    auto profile = *planning::builtin_profile("wheeled");
+    profile.radius_m = 0.3;
+    const planning::Planner planner(map->graph, planning::make_cost_model(profile));
+    const std::string dir = test::temp_dir();
+    try {
+        planner.save_prepared(dir + "/radius.osmagp", path, {});
+        FAIL("saved a radius planner");
+    } catch (const PreparedError& e) {
+        CHECK(e.kind() == PreparedError::Kind::unsupported);
+        CHECK(std::string(e.what()).find("radius") != std::string::npos);
+    }
+    CHECK(test::entries(dir).empty());  // nothing written
+}
+
+TEST_CASE("prepared planner: changed bytes behind the checksum are refused, never a crash", "[planning][prepared]") {
+    const SmallPrepared small;
+    const std::string bytes = file_bytes(small.path);
+    const std::string path = test::temp_dir() + "/mutated.osmagp";
+    planning::LoadPreparedOptions options;
+    options.verify_checksum = false;
+    std::mt19937 random(11);
+    std::size_t refused = 0, loaded = 0;
+    for (int round = 0; round < 300; ++round) {
+        std::string mutated = bytes;
+        for (int k = 0; k < 1 + round % 4; ++k) {
+            const std::size_t at = 32 + random() % (mutated.size() - 32);
+            mutated[at] = static_cast<char>(random() % 256);
+        }
+        write_bytes(path, mutated);
+        try {
+            const auto p = planning::Planner::load_prepared(path, options);
+            ++loaded;
+        } catch (const PreparedError& e) {
+            ++refused;
+        }
+    }
+    CHECK(refused + loaded == 300);
+    CHECK(refused > 0);
+}

@@ -1,0 +1,116 @@
+// The prepared planner file (osmag prepare): writing it and loading it, on the real map and
+// on the generated map of $OSMAG_BENCH_GRID (the 100k campus: `osmag-generate grid
+// --buildings 20 --floors 10 --rooms 228`), against building the planner from the XML
+// (BM_PlannerPrecomputeRealMap, BM_PlanGeneratedGrid's load_precompute_s).
+#include <benchmark/benchmark.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "bench_support.hpp"
+#include "osmag/core/binary.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/prepared.hpp"
+#include "osmag/planning/profile.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using osmag::planning::Planner;
+
+std::shared_ptr<const osmag::planning::CostModel> pedestrian() {
+    return osmag::planning::make_cost_model(*osmag::planning::builtin_profile("pedestrian"));
+}
+
+std::string prepared_path(const std::string& name) {
+    return (fs::temp_directory_path() / ("osmag-bench-" + name + ".osmagp")).string();
+}
+
+std::size_t peak_rss_kib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stoul(line.substr(6));
+    return 0;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Planner::save_prepared on the real map (the planner built once, outside the loop).
+void BM_PrepareRealMap(benchmark::State& state) {
+    const auto map = osmag::bench::load_real_map(state);
+    if (!map) return;
+    const Planner planner(map->graph, pedestrian());
+    const std::string path = prepared_path("real");
+    for (auto _ : state) planner.save_prepared(path, map->path, {}, true);
+    state.counters["file_mb"] = static_cast<double>(fs::file_size(path)) / 1e6;
+}
+BENCHMARK(BM_PrepareRealMap)->Unit(benchmark::kMillisecond);
+
+/// Planner::load_prepared on the real map; check=1 also checksums the source map.
+void BM_LoadPreparedRealMap(benchmark::State& state) {
+    const auto map = osmag::bench::load_real_map(state);
+    if (!map) return;
+    const std::string path = prepared_path("real");
+    Planner(map->graph, pedestrian()).save_prepared(path, map->path, {}, true);
+    osmag::planning::LoadPreparedOptions options;
+    if (state.range(0)) options.source_map = map->path;
+    for (auto _ : state) benchmark::DoNotOptimize(Planner::load_prepared(path, options).planner.get());
+}
+BENCHMARK(BM_LoadPreparedRealMap)->Arg(0)->Arg(1)->ArgName("check")->Unit(benchmark::kMillisecond);
+
+/// The map of $OSMAG_BENCH_GRID prepared (once, untimed), then loaded: load_ms without the
+/// source check, check_ms the source map's checksum (which load_prepared runs beside the
+/// rest when asked), first_route_ms one route after it, peak_rss_mib of this process.
+void BM_LoadPreparedGeneratedGrid(benchmark::State& state) {
+    const char* grid = std::getenv("OSMAG_BENCH_GRID");
+    if (!grid || !fs::exists(grid)) return state.SkipWithError("set OSMAG_BENCH_GRID to a map from osmag-generate grid");
+    const std::string path = prepared_path("grid");
+    // Prepared in a child process, so that this one loads with a fresh heap, as
+    // `osmag plan MAP.osmagp` does (memory the prepare freed would be reused here).
+    const pid_t child = ::fork();
+    if (child == 0) {
+        const auto map = osmag::model::Map::load(grid);
+        Planner(map->graph, pedestrian()).save_prepared(path, grid, {}, true);
+        ::_exit(0);
+    }
+    int status = 0;
+    if (child < 0 || ::waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return state.SkipWithError("preparing the grid failed");
+    double load_ms = 0, check_ms = 0, route_ms = 0;
+    for (auto _ : state) {
+        auto t0 = std::chrono::steady_clock::now();
+        const auto prepared = Planner::load_prepared(path);
+        load_ms = ms_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(osmag::file_checksum(grid));
+        check_ms = ms_since(t0);
+        const auto& leaves = prepared.map->graph.leaves();
+        const auto& a = prepared.map->graph.area(leaves[leaves.size() / 7]);
+        const auto& b = prepared.map->graph.area(leaves[leaves.size() * 5 / 7]);
+        const auto centre = [](const osmag::model::Area& area) {
+            double x = 0, y = 0;
+            for (const auto& p : area.polygon) x += p.x, y += p.y;
+            const double n = static_cast<double>(area.polygon.size());
+            return osmag::planning::PlacePoint{x / n, y / n, area.levels.empty() ? 0.0 : area.levels.lowest()};
+        };
+        t0 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(prepared.planner->plan(centre(a), centre(b)).found);
+        route_ms = ms_since(t0);
+    }
+    state.counters["load_ms"] = load_ms;
+    state.counters["check_ms"] = check_ms;
+    state.counters["first_route_ms"] = route_ms;
+    state.counters["file_mb"] = static_cast<double>(fs::file_size(path)) / 1e6;
+    state.counters["peak_rss_mib"] = static_cast<double>(peak_rss_kib()) / 1024.0;
+}
+BENCHMARK(BM_LoadPreparedGeneratedGrid)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
