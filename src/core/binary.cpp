@@ -33,17 +33,17 @@ std::uint64_t file_checksum(const std::string& path, std::uint64_t* size) {
 // --- Writer ---------------------------------------------------------------------------------
 
 void BinaryWriter::put_bools(const std::vector<bool>& values) {
-    put_size(values.size());
+    put_count(values.size());
     for (bool v : values) put_bool(v);
 }
 
 void BinaryWriter::put_strings(const std::vector<std::string>& values) {
-    put_size(values.size());
+    put_count(values.size());
     for (const auto& v : values) put_string(v);
 }
 
 void BinaryWriter::put_diagnostics(const Diagnostics& diagnostics) {
-    put_size(diagnostics.size());
+    put_count(diagnostics.size());
     for (const auto& d : diagnostics) {
         put_string(d.code);
         put<std::uint8_t>(static_cast<std::uint8_t>(d.severity));
@@ -56,12 +56,12 @@ void BinaryWriter::put_diagnostics(const Diagnostics& diagnostics) {
             put(d.location->x), put(d.location->y);
             put_string(d.location->level);
         }
-        put_size(d.values.size());
+        put_count(d.values.size());
         for (const auto& [name, value] : d.values) put_string(name), put(value);
-        put_size(d.shapes.size());
+        put_count(d.shapes.size());
         for (const auto& shape : d.shapes) {
             put<std::uint8_t>(static_cast<std::uint8_t>(shape.kind));
-            put_size(shape.rings.size());
+            put_count(shape.rings.size());
             for (const auto& ring : shape.rings) put_vector(ring);
         }
     }
@@ -85,7 +85,7 @@ bool BinaryReader::get_bool(const char* what) {
 }
 
 std::size_t BinaryReader::get_count(const char* what, std::size_t element_size) {
-    const auto n = get<std::uint64_t>(what);
+    const auto n = get<std::uint32_t>(what);
     // Every element takes at least a byte (or element_size): more than the bytes left
     // cannot be real, and refusing here bounds what a corrupt count can allocate.
     const std::size_t left = size_ - offset_;
@@ -107,14 +107,14 @@ std::vector<bool> BinaryReader::get_bools(const char* what) {
 }
 
 std::vector<std::string> BinaryReader::get_strings(const char* what) {
-    std::vector<std::string> values(get_count(what, 8));
+    std::vector<std::string> values(get_count(what, 4));
     for (auto& v : values) v = get_string(what);
     return values;
 }
 
 Diagnostics BinaryReader::get_diagnostics(const char* what) {
     Diagnostics out;
-    const std::size_t n = get_count(what, 8);
+    const std::size_t n = get_count(what, 4);
     for (std::size_t k = 0; k < n; ++k) {
         Diagnostic d;
         d.code = get_string(what);
@@ -129,12 +129,12 @@ Diagnostics BinaryReader::get_diagnostics(const char* what) {
             l.level = get_string(what);
             d.location = std::move(l);
         }
-        d.values.resize(get_count(what, 16));
+        d.values.resize(get_count(what, 12));
         for (auto& [name, value] : d.values) name = get_string(what), value = get<double>(what);
-        d.shapes.resize(get_count(what, 9));
+        d.shapes.resize(get_count(what, 5));
         for (auto& shape : d.shapes) {
             shape.kind = get_enum(Shape::Kind::polygon, what);
-            shape.rings.resize(get_count(what, 8));
+            shape.rings.resize(get_count(what, 4));
             for (auto& ring : shape.rings) ring = get_vector<std::array<double, 2>>(what);
         }
         out.add(std::move(d));

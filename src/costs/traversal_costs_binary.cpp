@@ -21,7 +21,7 @@ void put_costs(BinaryWriter& out, const AreaCosts& c) {
     out.put_diagnostics(c.problems);
     out.put_bool(c.paths != nullptr);
     if (c.paths) {
-        out.put_size(c.paths->size());
+        out.put_count(c.paths->size());
         for (const auto& path : *c.paths) out.put_vector(path);
     }
 }
@@ -48,7 +48,7 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
         if (std::isnan(m) || m < 0) in.fail("cost matrix entry not a length");
     c.problems = in.get_diagnostics("cost problems");
     if (in.get_bool("stored paths")) {
-        std::vector<std::vector<LocalPoint>> paths(in.get_count("stored paths", 8));
+        std::vector<std::vector<LocalPoint>> paths(in.get_count("stored paths", 4));
         if (paths.size() != n * n) in.fail("stored paths: wrong count");
         for (auto& path : paths) path = in.get_vector<LocalPoint>("stored path");
         c.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths));
@@ -62,8 +62,10 @@ void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view) {
     out.put_vector(r.sites);
     out.put_vector(r.site_planner);
     out.put_bool(r.rebuild);
-    out.put_vector(r.polygon);
-    out.put_vector(r.outline);
+    // Most outlines are the polygon itself (already counter-clockwise and clean).
+    const bool outline_is_polygon = r.rebuild && r.outline == r.polygon;
+    out.put_bool(outline_is_polygon);
+    if (!outline_is_polygon) out.put_vector(r.outline);
     out.put_bool(r.outline_simple);
 }
 
@@ -73,8 +75,11 @@ std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::Area
     r->sites = in.get_vector<Site>("sites");
     r->site_planner = in.get_vector<int>("site planners");
     r->rebuild = in.get_bool("rebuild");
-    r->polygon = in.get_vector<LocalPoint>("free-space polygon");
-    r->outline = in.get_vector<LocalPoint>("free-space outline");
+    // The polygon a dropped planner is rebuilt from is the area's (AreaResult::drop_planner).
+    if (r->rebuild) r->polygon = graph.area(view.area).polygon;
+    const bool outline_is_polygon = in.get_bool("outline is the polygon");
+    if (outline_is_polygon && !r->rebuild) in.fail("an outline without a polygon");
+    r->outline = outline_is_polygon ? r->polygon : in.get_vector<LocalPoint>("free-space outline");
     r->outline_simple = in.get_bool("outline simple");
     const std::size_t n = view.size();
     if (r->sites.size() != n || r->site_planner.size() != n) in.fail("per-passage tables of the wrong size");
@@ -94,12 +99,12 @@ void TraversalCosts::save(BinaryWriter& out) const {
     out.put(impl_->options.radius);
     out.put(impl_->options.snap_distance);
     out.put_size(impl_->options.store_paths_max_passages);
-    out.put_size(impl_->areas.size());
+    out.put_count(impl_->areas.size());
     for (std::size_t k = 0; k < impl_->results.size(); ++k) put_result(out, *impl_->results[k], impl_->areas[k]);
     const CostStats& s = impl_->stats;
     for (const std::size_t n : {s.areas, s.areas_with_pairs, s.pairs, s.unreachable_pairs, s.recomputed, s.reused})
         out.put_size(n);
-    out.put_size(s.unreachable_by_reason.size());
+    out.put_count(s.unreachable_by_reason.size());
     for (const auto& [code, n] : s.unreachable_by_reason) out.put_string(code), out.put_size(n);
 }
 
@@ -126,7 +131,7 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     CostStats& s = next.stats;
     for (std::size_t* n : {&s.areas, &s.areas_with_pairs, &s.pairs, &s.unreachable_pairs, &s.recomputed, &s.reused})
         *n = in.get<std::uint64_t>("cost counts");
-    const std::size_t reasons = in.get_count("reason counts", 16);
+    const std::size_t reasons = in.get_count("reason counts", 12);
     for (std::size_t k = 0; k < reasons; ++k) {
         std::string code = in.get_string("reason");
         s.unreachable_by_reason[std::move(code)] = in.get<std::uint64_t>("reason count");

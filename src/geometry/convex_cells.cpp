@@ -255,13 +255,19 @@ struct ConvexCells::Impl {
     std::vector<std::uint32_t> depth;
     std::vector<std::array<std::uint32_t, 2>> parent_edge;
     std::vector<std::uint32_t> edge_cell;  // ring edge i (vertex i → i+1): its cell
-    std::vector<std::pair<LocalPoint, std::uint32_t>> sorted;  // vertex lookup by position
+    std::vector<std::uint32_t> sorted;  // vertex indices by position: lookup by position
 
+    void sort_vertices() {
+        sorted.resize(vertices.size());
+        for (std::uint32_t i = 0; i < sorted.size(); ++i) sorted[i] = i;
+        std::sort(sorted.begin(), sorted.end(),
+                  [this](std::uint32_t a, std::uint32_t b) { return less(vertices[a], vertices[b]); });
+    }
     std::optional<std::uint32_t> vertex_index(LocalPoint p) const {
         const auto it = std::lower_bound(sorted.begin(), sorted.end(), p,
-                                         [](const auto& e, LocalPoint q) { return less(e.first, q); });
-        if (it == sorted.end() || !same(it->first, p)) return std::nullopt;
-        return it->second;
+                                         [this](std::uint32_t e, LocalPoint q) { return less(vertices[e], q); });
+        if (it == sorted.end() || !same(vertices[*it], p)) return std::nullopt;
+        return *it;
     }
 
     void build(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep);
@@ -284,10 +290,7 @@ void ConvexCells::Impl::build(const std::vector<LocalPoint>& ring, const std::ve
     const std::vector<bool> removed = merge_convex_cells(*half_edges, vertices);
     const auto cell_of = collect_cells(*half_edges, removed);
     if (!cell_of || !build_dual_tree(*half_edges, removed, *cell_of)) return;
-    const std::size_t n = vertices.size();
-    sorted.reserve(n);
-    for (std::uint32_t i = 0; i < n; ++i) sorted.push_back({vertices[i], i});
-    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return less(a.first, b.first); });
+    sort_vertices();
     valid = true;
 }
 
@@ -504,9 +507,7 @@ ConvexCells ConvexCells::load(BinaryReader& in) {
                               im.depth[c] == im.depth[static_cast<std::size_t>(p)] + 1;
         if (!root_ok && !child_ok) in.fail("cells do not form a tree");
     }
-    im.sorted.reserve(n);
-    for (std::uint32_t i = 0; i < n; ++i) im.sorted.push_back({im.vertices[i], i});
-    std::sort(im.sorted.begin(), im.sorted.end(), [](const auto& a, const auto& b) { return less(a.first, b.first); });
+    im.sort_vertices();
     return cells;
 }
 

@@ -124,19 +124,19 @@ void AreaGraph::save(BinaryWriter& out) const {
     out.put(origin.lat), out.put(origin.lon);
     out.put_bool(root_node_.has_value());
     out.put(root_node_.value_or(0));
-    out.put_size(areas_.size());
-    out.put_size(passages_.size());
+    out.put_count(areas_.size());
+    out.put_count(passages_.size());
     for (const auto& a : areas_) put_area(out, a);
     for (const auto& p : passages_) put_passage(out, p);
     out.put_vector(roots_);
     out.put_vector(leaves_);
     out.put_size(depth_);
-    out.put_size(by_level_.size());
+    out.put_count(by_level_.size());
     for (const auto& [level, members] : by_level_) out.put(level), out.put_vector(members);
     for (const std::size_t n : {reference_stats_.osmag_id, reference_stats_.way_id, reference_stats_.name,
                                 reference_stats_.dangling, reference_stats_.ambiguous})
         out.put_size(n);
-    out.put_size(floor_heights_.size());
+    out.put_count(floor_heights_.size());
     for (const auto& [floor, height] : floor_heights_) out.put<std::int32_t>(floor), out.put(height);
     out.put(default_floor_height_);
     out.put_vector(all_levels_);
@@ -185,7 +185,7 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
     in.check_indices(g.roots_, areas, "root");
     in.check_indices(g.leaves_, areas, "leaf");
     g.depth_ = in.get<std::uint64_t>("depth");
-    const std::size_t levels = in.get_count("levels", 16);
+    const std::size_t levels = in.get_count("levels", 12);
     for (std::size_t k = 0; k < levels; ++k) {
         const double level = in.get<double>("level");
         auto& members = g.by_level_[level];

@@ -15,7 +15,6 @@ std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, 
     tables_.clear();
     tables_.resize(na);
     crossing_cell_.assign(na, {});
-    inputs_.assign(na, {});
     way_ids_.assign(na, 0);
     if (reused) *reused = 0;
     if (passages.model->radius_m() != 0.0) return 0;
@@ -47,25 +46,38 @@ std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, 
     return built;
 }
 
+std::optional<AreaCells::Input> AreaCells::input_of(AreaIndex area) const {
+    const auto* table = passages_->table[area];
+    if (!table) return std::nullopt;
+    const auto outline = passages_->costs->free_space_outline(area);
+    if (!outline || !outline->simple) return std::nullopt;
+    // The passages' nodes stay vertices, so that a door is one edge.
+    Input input{*outline->ring, {}};
+    for (const PassageIndex p : table->passages)
+        for (const auto& point : passages_->graph->passage(p).points) input.keep.push_back(point);
+    return input;
+}
+
+void AreaCells::remember_inputs() {
+    inputs_.assign(tables_.size(), {});
+    for (AreaIndex area = 0; area < tables_.size(); ++area)
+        if (tables_[area])
+            if (auto input = input_of(area)) inputs_[area] = std::move(*input);
+}
+
 bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source) {
     const auto& graph = *passages_->graph;
     const auto* table = passages_->table[area];
-    if (!table) return false;
-    const auto outline = passages_->costs->free_space_outline(area);
-    if (!outline || !outline->simple) return false;
-    // The passages' nodes stay vertices, so that a door is one edge.
-    std::vector<LocalPoint> keep;
-    for (const PassageIndex p : table->passages)
-        for (const auto& point : graph.passage(p).points) keep.push_back(point);
-    std::vector<LocalPoint> input = *outline->ring;
-    input.insert(input.end(), keep.begin(), keep.end());
+    auto input = input_of(area);
+    if (!input) return false;
     std::unique_ptr<geometry::ConvexCells> cells;
     bool taken = false;
-    if (source != model::no_index && previous->inputs_[source] == input) {
+    if (source != model::no_index && source < previous->inputs_.size() && previous->inputs_[source].ring == input->ring &&
+        previous->inputs_[source].keep == input->keep) {
         cells = std::move(previous->tables_[source]);
         taken = true;
     } else {
-        cells = std::make_unique<geometry::ConvexCells>(*outline->ring, keep);
+        cells = std::make_unique<geometry::ConvexCells>(input->ring, input->keep);
     }
     if (!cells->valid()) return taken;
     auto& cells_of_sites = crossing_cell_[area];
@@ -75,7 +87,6 @@ bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source
         if (const auto c = cells->locate(table->crossing_sites[i])) cells_of_sites[i] = static_cast<std::int32_t>(*c);
     }
     tables_[area] = std::move(cells);
-    inputs_[area] = std::move(input);
     way_ids_[area] = graph.area(area).way_id;
     return taken;
 }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "osmag/geometry/convex_cells.hpp"
@@ -34,6 +35,11 @@ public:
     void read(BinaryReader& in);
     void check(const BinaryReader& in, const PassageGraph& passages);
 
+    /// What each area's cells were cut from, computed from the tables they were built on,
+    /// for the next build(previous) (Planner::update calls it first): not kept otherwise
+    /// (a ring per area, as large as the outlines).
+    void remember_inputs();
+
     /// The cells of `area`, or nullptr when it has none.
     const geometry::ConvexCells* cells(AreaIndex area) const {
         return area < tables_.size() ? tables_[area].get() : nullptr;
@@ -56,9 +62,15 @@ private:
     const PassageGraph* passages_ = nullptr;
     std::vector<std::unique_ptr<geometry::ConvexCells>> tables_;  // per area
     std::vector<std::vector<std::int32_t>> crossing_cell_;        // per area and passage position; -1: none
-    // What each area's cells were cut from (ring, then the points kept), and its way: the
-    // key under which Planner::update reuses them.
-    std::vector<std::vector<LocalPoint>> inputs_;
+    /// What one area's cells are cut from: its free space's ring and the passages' nodes.
+    struct Input {
+        std::vector<LocalPoint> ring, keep;
+    };
+    std::optional<Input> input_of(AreaIndex area) const;
+
+    // Each area's way, and (remember_inputs) its Input: the key under which
+    // Planner::update reuses the cells.
+    std::vector<Input> inputs_;
     std::vector<io::ElementId> way_ids_;
 };
 

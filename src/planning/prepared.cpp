@@ -19,7 +19,7 @@ namespace {
 using Kind = PreparedError::Kind;
 
 void put_rules(BinaryWriter& out, const std::vector<TagRule>& rules) {
-    out.put_size(rules.size());
+    out.put_count(rules.size());
     for (const auto& r : rules) {
         out.put<std::uint8_t>(static_cast<std::uint8_t>(r.scope));
         out.put_string(r.match.key);
@@ -29,7 +29,7 @@ void put_rules(BinaryWriter& out, const std::vector<TagRule>& rules) {
 }
 
 std::vector<TagRule> get_rules(BinaryReader& in) {
-    std::vector<TagRule> rules(in.get_count("profile rules", 25));
+    std::vector<TagRule> rules(in.get_count("profile rules", 17));
     for (auto& r : rules) {
         r.scope = in.get_enum(Scope::any, "rule scope");
         r.match.key = in.get_string("rule key");
@@ -137,25 +137,25 @@ void get_info_section(BinaryReader& in, PreparedInfo& info) {
 // and Passage::way index them).
 void put_document_section(BinaryWriter& out, const io::Document& document) {
     out.put_string(document.source_name);
-    out.put_size(document.ways.size());
+    out.put_count(document.ways.size());
     for (const auto& way : document.ways) {
         out.put(way.id);
         out.put<std::int32_t>(way.line);
-        out.put_size(way.tags.size());
+        out.put_count(way.tags.size());
         for (const auto& tag : way.tags) out.put_string(tag.key), out.put_string(tag.value);
     }
 }
 
 void read_document_header(BinaryReader& in, io::Document& document) {
     document.source_name = in.get_string("source name");
-    document.ways.resize(in.get_count("ways", 20));
+    document.ways.resize(in.get_count("ways", 16));
 }
 
 void read_document_ways(BinaryReader& in, io::Document& document) {
     for (auto& way : document.ways) {
         way.id = in.get<io::ElementId>("way id");
         way.line = in.get<std::int32_t>("way line");
-        way.tags.resize(in.get_count("tags", 16));
+        way.tags.resize(in.get_count("tags", 8));
         for (auto& tag : way.tags) tag.key = in.get_string("tag key"), tag.value = in.get_string("tag value");
     }
     in.expect_end();

@@ -97,7 +97,7 @@ void Landmarks::load(BinaryReader& in, const PassageGraph& passages) {
 // --- Hierarchy --------------------------------------------------------------------------
 
 void Hierarchy::save(BinaryWriter& out) const {
-    out.put_size(summaries_.size());
+    out.put_count(summaries_.size());
     for (const auto& s : summaries_) {
         out.put_bool(s.valid);
         out.put_vector(s.boundary);
@@ -110,7 +110,7 @@ void Hierarchy::save(BinaryWriter& out) const {
 void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
     const std::size_t na = passages.table.size();
     const auto np = static_cast<std::uint32_t>(passages.crossing.size());
-    std::vector<Summary> summaries(in.get_count("summaries", 33));
+    std::vector<Summary> summaries(in.get_count("summaries", 17));
     if (!summaries.empty() && summaries.size() != na) in.fail("summaries: wrong size");
     for (auto& s : summaries) {
         s.valid = in.get_bool("summary");
@@ -146,27 +146,24 @@ void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
 // --- Convex cells ---------------------------------------------------------------------
 
 void AreaCells::save(BinaryWriter& out) const {
-    out.put_size(tables_.size());
+    out.put_count(tables_.size());
     for (std::size_t a = 0; a < tables_.size(); ++a) {
         out.put_bool(tables_[a] != nullptr);
         if (tables_[a]) tables_[a]->save(out);
         out.put_vector(crossing_cell_[a]);
-        out.put_vector(inputs_[a]);
         out.put(way_ids_[a]);
     }
 }
 
 void AreaCells::read(BinaryReader& in) {
-    const std::size_t na = in.get_count("cell tables", 17);
+    const std::size_t na = in.get_count("cell tables", 13);
     tables_.clear();
     tables_.resize(na);
     crossing_cell_.assign(na, {});
-    inputs_.assign(na, {});
     way_ids_.assign(na, 0);
     for (std::size_t a = 0; a < na; ++a) {
         if (in.get_bool("cells")) tables_[a] = std::make_unique<geometry::ConvexCells>(geometry::ConvexCells::load(in));
         crossing_cell_[a] = in.get_vector<std::int32_t>("crossing cells");
-        inputs_[a] = in.get_vector<LocalPoint>("cell inputs");
         way_ids_[a] = in.get<io::ElementId>("cell way");
         const std::size_t cells = tables_[a] ? tables_[a]->cell_count() : 0;
         for (const auto c : crossing_cell_[a])

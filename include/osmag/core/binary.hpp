@@ -1,5 +1,5 @@
 // A flat binary archive for osmag's own files (the prepared planner, `osmag prepare`):
-// values in the machine's byte order (the file header records it), vectors as a 64-bit
+// values in the machine's byte order (the file header records it), vectors as a 32-bit
 // count then their elements, strings likewise. The reader checks every count against the
 // bytes that are left before allocating, and every index against its bound, so a
 // truncated or corrupt file is an ArchiveError, never a crash or an unbounded allocation.
@@ -41,15 +41,21 @@ public:
     }
     void put_bool(bool value) { put<std::uint8_t>(value ? 1 : 0); }
     void put_size(std::size_t value) { put<std::uint64_t>(value); }
+    /// A count of elements (32 bits: most vectors are short). Throws ArchiveError above
+    /// 2³² − 1.
+    void put_count(std::size_t count) {
+        if (count > 0xffffffffu) throw ArchiveError("more than 2^32 - 1 elements in one vector");
+        put<std::uint32_t>(static_cast<std::uint32_t>(count));
+    }
     void put_string(std::string_view text) {
-        put_size(text.size());
+        put_count(text.size());
         bytes_.append(text.data(), text.size());
     }
     /// Elements as raw bytes. T must have no padding (so the file's bytes are defined).
     template <class T>
     void put_vector(const std::vector<T>& values) {
         static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
-        put_size(values.size());
+        put_count(values.size());
         if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
     }
     void put_bools(const std::vector<bool>& values);
