@@ -1,0 +1,108 @@
+// osmag prepare, and plan / table on its file: the same answers as from the XML, the
+// file's own profile unless another is named (then refused), a stale file refused, a
+// missing source map warned about, the output never overwritten without -O.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "support/support.hpp"
+
+using osmag::test::run_cli;
+
+namespace {
+
+struct Prepared {
+    std::string dir = osmag::test::temp_dir();
+    std::string map = dir + "/campus.osm";
+    std::string file = dir + "/campus.osmagp";
+    Prepared(const std::string& profile = "pedestrian") {
+        std::filesystem::copy_file(osmag::test::data_file("campus.osm"), map);
+        const auto r = run_cli({"prepare", map, "-o", file, "--profile", profile});
+        REQUIRE(r.exit_code == 0);
+        CHECK(r.out.empty());
+        CHECK(r.err.find("osmag prepare: " + file + " (profile " + profile + "): ") == 0);
+    }
+};
+
+}  // namespace
+
+TEST_CASE("osmag prepare: plan answers as from the XML", "[planning][prepared][cli]") {
+    const Prepared p;
+    for (const char* profile : {"", "pedestrian"}) {
+        INFO("profile '" << profile << "'");
+        std::vector<std::string> args{"plan", p.file, "--from", "2,2,1", "--to", "58,10,2", "--json"};
+        if (*profile) args.insert(args.end(), {"--profile", profile});
+        const auto from_file = run_cli(args);
+        const auto from_xml = run_cli({"plan", p.map, "--from", "2,2,1", "--to", "58,10,2", "--json"});
+        REQUIRE(from_file.exit_code == 0);
+        CHECK(from_file.err.empty());
+        CHECK(from_file.out == from_xml.out);
+        CHECK(nlohmann::json::parse(from_file.out)["found"] == true);
+    }
+    // --flat and --no-refine are query options: the same file serves them.
+    const auto flat = run_cli({"plan", p.file, "--from", "2,2,1", "--to", "58,10,2", "--json", "--flat", "--no-refine"});
+    const auto flat_xml = run_cli({"plan", p.map, "--from", "2,2,1", "--to", "58,10,2", "--json", "--flat", "--no-refine"});
+    REQUIRE(flat.exit_code == 0);
+    CHECK(flat.out == flat_xml.out);
+}
+
+TEST_CASE("osmag prepare: table answers as from the XML", "[planning][prepared][table][cli]") {
+    const Prepared p;
+    osmag::test::write_text(p.dir + "/points.csv", "id,x,y,level\na,2,2,1\nb,58,10,2\nd,5,10,2\n");
+    const auto from_file = run_cli({"table", p.file, "--points", p.dir + "/points.csv"});
+    const auto from_xml = run_cli({"table", p.map, "--points", p.dir + "/points.csv"});
+    REQUIRE(from_file.exit_code == 0);
+    CHECK(from_file.out == from_xml.out);
+    CHECK(from_file.err == from_xml.err);
+}
+
+TEST_CASE("osmag prepare: refusals", "[planning][prepared][cli]") {
+    const Prepared p;
+    SECTION("another profile than prepared for") {
+        const auto r = run_cli({"plan", p.file, "--from", "2,2,1", "--to", "58,10,2", "--profile", "wheeled"});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("was prepared for profile 'pedestrian', not for 'wheeled'") != std::string::npos);
+    }
+    SECTION("the map changed since") {
+        osmag::test::write_text(p.map, osmag::test::read_text(p.map) + "<!-- edited -->\n");
+        const auto r = run_cli({"plan", p.file, "--from", "2,2,1", "--to", "58,10,2"});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("is stale: " + p.map + " changed since it was prepared") != std::string::npos);
+        CHECK(r.err.find("run osmag prepare again") != std::string::npos);
+    }
+    SECTION("the map is gone: a warning, then the answer") {
+        std::filesystem::remove(p.map);
+        const auto r = run_cli({"plan", p.file, "--from", "2,2,1", "--to", "58,10,2", "--json"});
+        CHECK(r.exit_code == 0);
+        CHECK(r.err == "osmag plan: warning: " + p.map + " (the map it was prepared from) is not there: not checked for changes\n");
+    }
+    SECTION("--origin with a prepared file") {
+        const auto r = run_cli({"plan", p.file, "--from", "2,2,1", "--to", "58,10,2", "--origin", "31,121"});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("give --origin to osmag prepare") != std::string::npos);
+    }
+    SECTION("a truncated file") {
+        const std::string bytes = osmag::test::read_text(p.file);
+        osmag::test::write_text(p.file, bytes.substr(0, bytes.size() - 100));
+        const auto r = run_cli({"table", p.file, "--points", p.file});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("osmag table: " + p.file + ": truncated") == 0);
+    }
+    SECTION("the output exists: kept unless -O") {
+        const auto before = osmag::test::read_text(p.file);
+        const auto again = run_cli({"prepare", p.map, "-o", p.file});
+        CHECK(again.exit_code == 2);
+        CHECK(osmag::test::read_text(p.file) == before);
+        CHECK(run_cli({"prepare", p.map, "-o", p.file, "-O", "--flat"}).exit_code == 0);
+        CHECK(osmag::test::read_text(p.file) != before);
+    }
+    SECTION("a prepared file as prepare's input, a robot radius") {
+        CHECK(run_cli({"prepare", p.file, "-o", p.dir + "/again.osmagp"}).exit_code == 2);
+        osmag::test::write_text(p.dir + "/round.json", R"({"extends": "wheeled", "radius_m": 0.3})");
+        const auto r = run_cli({"prepare", p.map, "-o", p.dir + "/round.osmagp", "--profile", p.dir + "/round.json"});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("has a robot radius; prepared files hold point robots only") != std::string::npos);
+        CHECK_FALSE(std::filesystem::exists(p.dir + "/round.osmagp"));
+    }
+}
