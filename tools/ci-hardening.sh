@@ -37,9 +37,9 @@ if ((seconds > 0)); then
   stamp "fuzzers built"
   logs=${OSMAG_FUZZ_BUILD_DIR:-build-fuzz}/logs
   mkdir -p "$logs"
-  # One harness per core at a time (2 on the CI machine): 6 × 60 s in 3 minutes.
+  # One harness per core at a time (2 on the CI machine): 8 × 60 s in 4 minutes.
   parallel=$(nproc)
-  targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs fuzz_places)
+  targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs fuzz_places fuzz_prepared)
   failed=0
   for ((first = 0; first < ${#targets[@]}; first += parallel)); do
     pids=()

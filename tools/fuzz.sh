@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer harness for a while:   tools/fuzz.sh TARGET SECONDS [libFuzzer args…]
-#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs | fuzz_places
-# tools/fuzz.sh --prepare builds all six and the seeds (then OSMAG_FUZZ_PREPARED=1 runs).
+#   TARGET: fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs | fuzz_places |
+#           fuzz_prepared
+# tools/fuzz.sh --prepare builds them all and the seeds (then OSMAG_FUZZ_PREPARED=1 runs).
 # Builds the harnesses with clang (-fsanitize=fuzzer,address,undefined) into build-fuzz/
 # when needed, makes a seed corpus from the real maps (../shared/data/real, if present),
 # data/*.osm, tests/fixtures/**/*.osm and two small generated maps in build-fuzz/seeds/
@@ -16,7 +17,7 @@
 # Reproduce a finding: build-fuzz/bin/TARGET FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs fuzz_places)
+targets=(fuzz_reader fuzz_model fuzz_validate fuzz_plan fuzz_grid fuzz_pairs fuzz_places fuzz_prepared)
 if [ "${1:-}" = "--prepare" ]; then
   target=--prepare
 elif (($# >= 2)); then
@@ -24,7 +25,7 @@ elif (($# >= 2)); then
   seconds=$2
   shift 2
   case "$target" in
-    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs | fuzz_places) ;;
+    fuzz_reader | fuzz_model | fuzz_validate | fuzz_plan | fuzz_grid | fuzz_pairs | fuzz_places | fuzz_prepared) ;;
     *) echo "fuzz.sh: unknown target '$target' (${targets[*]})" >&2; exit 2 ;;
   esac
 else
@@ -91,6 +92,7 @@ done
 grid_seeds
 pairs_seeds
 places_seeds
+prepared_seeds
 }
 
 # fuzz_pairs' seeds: pairs files of both kinds, with comments, extra columns and a wrong pair.
@@ -100,6 +102,17 @@ mkdir -p "$seeds-pairs"
 printf 'b_x,b_y,a_x,a_y\n0,0,10,5\n4,0,13.46,7\n0,3,8.5,7.6\n' >"$seeds-pairs/metres.csv"
 printf '# survey\nnote,b_lat,b_lon,a_lat,a_lon\ndoor,31.0001,121.0001,-33.9,151.2\npillar,31.0002,121,-33.9001,151.2001\n' >"$seeds-pairs/latlon.csv"
 printf 'a_y, a_x ,b_y,b_x\n1,2,3,4\n5,6,7,8\n9,10,11,12\n100,0,0,100\n' >"$seeds-pairs/reordered.csv"
+}
+
+# fuzz_prepared's seeds: patches of its valid prepared file (tools/fuzz/fuzz_prepared.cpp):
+# flags and a cut length, then (offset, byte) triples — none, a few, a checksummed one, a cut.
+prepared_seeds() {
+rm -rf "$seeds-prepared"
+mkdir -p "$seeds-prepared"
+printf '\x00\xff\xff\xff' >"$seeds-prepared/unchanged"
+printf '\x01\xff\xff\xff\x10\x00\x07' >"$seeds-prepared/checksummed"
+printf '\x02\xff\xff\xff\x20\x01\x00\x40\x02\xff\x00\x03\x80' >"$seeds-prepared/patched"
+printf '\x04\x00\x10\x00' >"$seeds-prepared/cut"
 }
 
 # fuzz_places' seeds: points and query tables, local and WGS84, with ids, quotes, comments.
@@ -176,16 +189,19 @@ max_len=(-max_len=131072)
 case "$target" in
   fuzz_validate | fuzz_plan) max_len=(-max_len=65536) ;;
   fuzz_grid | fuzz_pairs | fuzz_places) max_len=(-max_len=16384) ;;
+  fuzz_prepared) max_len=(-max_len=4096) ;;
 esac
 target_seeds=$seeds
 [ "$target" = fuzz_grid ] && target_seeds=$seeds-grid
 [ "$target" = fuzz_pairs ] && target_seeds=$seeds-pairs
 [ "$target" = fuzz_places ] && target_seeds=$seeds-places
+[ "$target" = fuzz_prepared ] && target_seeds=$seeds-prepared
 set +e
 dict=(-dict=tools/fuzz/osmag.dict)
 [ "$target" = fuzz_grid ] && dict=()
 [ "$target" = fuzz_pairs ] && dict=()
 [ "$target" = fuzz_places ] && dict=()
+[ "$target" = fuzz_prepared ] && dict=()
 "$build_dir/bin/$target" "$corpus" "$target_seeds" "${dict[@]}" \
   -max_total_time="$seconds" -timeout="${OSMAG_FUZZ_TIMEOUT:-1}" -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$findings/" "${max_len[@]}" "$@"

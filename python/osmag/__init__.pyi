@@ -13,6 +13,7 @@ from ._core import Map as Map
 from ._core import OccupancyGrid as OccupancyGrid
 from ._core import Passage as Passage
 from ._core import Planner as Planner
+from ._core import PreparedError as PreparedError
 from ._core import ProfileError as ProfileError
 from ._core import RasterizeError as RasterizeError
 from ._core import ReadError as ReadError

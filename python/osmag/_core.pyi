@@ -37,6 +37,9 @@ class GridError(Error, ValueError):
 class RenderError(Error, ValueError): ...
 class RasterizeError(Error, ValueError): ...
 
+class PreparedError(Error):
+    kind: str  # unreadable, not_prepared, version, truncated, corrupt, stale, mismatch, unsupported
+
 class Frame:
     """The local East-North-Up frame at an origin (WGS84 ellipsoid, height 0)."""
 
@@ -366,6 +369,18 @@ class Planner:
         threads: int = 0,
     ) -> CostTable:
         """Many-to-many costs: (S, 3) sources × (D, 3) destinations (default: the sources)."""
+    def save_prepared(self, path: str | os.PathLike[str], *, overwrite: bool = False) -> None:
+        """Writes the precomputation to a prepared planner file (osmag prepare)."""
+    @staticmethod
+    def load_prepared(
+        path: str | os.PathLike[str],
+        *,
+        profile: str | os.PathLike[str] | dict[str, Any] | None = None,
+        refine: bool = True,
+        snap_distance_m: float = 1e-4,
+        check_source: bool = True,
+    ) -> Planner:
+        """A planner from a prepared file; its map holds the graph and the ways' tags only."""
     def _plan_loop(self, start: Place, goal: Place, repeats: int) -> float: ...
 
 class CostTable:

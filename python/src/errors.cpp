@@ -7,6 +7,7 @@
 #include "osmag/generation/rasterize.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/io/writer.hpp"
+#include "osmag/planning/prepared.hpp"
 #include "osmag/planning/profile.hpp"
 #include "osmag/render/picture.hpp"
 #include "osmag/render/route.hpp"
@@ -23,6 +24,7 @@ struct ExceptionTypes {
     PyObject* grid = nullptr;
     PyObject* render = nullptr;
     PyObject* rasterize = nullptr;
+    PyObject* prepared = nullptr;
 };
 ExceptionTypes types;
 
@@ -69,6 +71,12 @@ void translate(std::exception_ptr pointer) {
         raise(types.render, e.what());
     } catch (const generation::RasterizeError& e) {
         raise(types.rasterize, e.what());
+    } catch (const planning::PreparedError& e) {
+        static const char* const kinds[] = {"unreadable", "not_prepared", "version", "truncated",
+                                            "corrupt",    "stale",        "mismatch", "unsupported"};
+        py::dict attributes;
+        attributes["kind"] = kinds[static_cast<int>(e.kind())];
+        raise_with_attributes(types.prepared, e.what(), attributes);
     }
 }
 
@@ -93,6 +101,9 @@ void bind_errors(py::module_& m) {
                                  "A picture that cannot be drawn as asked.");
     types.rasterize = new_exception(m, "RasterizeError", bases(types.error, PyExc_ValueError).ptr(),
                                     "A floor that cannot be rasterised as asked.");
+    types.prepared = new_exception(m, "PreparedError", types.error,
+                                   "A prepared planner file that cannot serve: attribute kind is one of unreadable, "
+                                   "not_prepared, version, truncated, corrupt, stale, mismatch, unsupported.");
     py::register_exception_translator(&translate);
 }
 

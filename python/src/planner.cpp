@@ -13,6 +13,7 @@
 #include <system_error>
 #include <thread>
 
+#include "osmag/planning/prepared.hpp"
 #include "osmag/planning/profile.hpp"
 #include "planner.hpp"
 
@@ -42,6 +43,34 @@ std::unique_ptr<PlannerBinding> make_planner(const std::shared_ptr<model::Map>& 
     options.snap_distance_m = snap_distance_m;
     py::gil_scoped_release release;
     binding->planner = std::make_unique<planning::Planner>(map->graph, planning::make_cost_model(chosen), options);
+    return binding;
+}
+
+// Planner.save_prepared / Planner.load_prepared: the prepared planner file (osmag prepare).
+void save_prepared(const PlannerBinding& self, const py::handle& path, bool overwrite) {
+    const std::string target = path_argument(path);
+    py::gil_scoped_release release;
+    std::shared_lock<std::shared_mutex> lock(self.mutex);
+    self.planner->save_prepared(target, self.map->path, {}, overwrite);
+}
+
+std::unique_ptr<PlannerBinding> load_prepared(const py::handle& path, const py::object& profile, bool refine,
+                                              double snap_distance_m, bool check_source) {
+    if (!(snap_distance_m >= 0) || !std::isfinite(snap_distance_m))
+        throw py::value_error("snap_distance_m must be a finite number >= 0");
+    planning::LoadPreparedOptions options;
+    options.check_recorded_source = check_source;
+    if (!profile.is_none()) options.profile = profile_argument(profile);
+    options.query_options = planning::PlannerOptions{};
+    options.query_options->refine = refine;
+    options.query_options->snap_distance_m = snap_distance_m;
+    const std::string file = path_argument(path);
+    auto binding = std::make_unique<PlannerBinding>();
+    py::gil_scoped_release release;
+    auto prepared = planning::Planner::load_prepared(file, options);
+    binding->map = std::move(prepared.map);
+    binding->profile_name = prepared.info.profile.name;
+    binding->planner = std::move(prepared.planner);
     return binding;
 }
 
@@ -236,6 +265,12 @@ void bind_planner(py::module_& m) {
             std::unique_lock<std::shared_mutex> lock(p.mutex);
             p.planner->unblock_all();
         })
+        .def("save_prepared", &save_prepared, py::arg("path"), py::kw_only(), py::arg("overwrite") = false,
+             "Writes the precomputation to a prepared planner file (osmag prepare); the map's file is its source.")
+        .def_static("load_prepared", &load_prepared, py::arg("path"), py::kw_only(), py::arg("profile") = py::none(),
+                    py::arg("refine") = true, py::arg("snap_distance_m") = 1e-4, py::arg("check_source") = true,
+                    "A planner from a prepared file, with its map (graph and ways' tags only). profile: refuse a "
+                    "file prepared for another; check_source: refuse it when the map it was prepared from changed.")
         .def("_plan_loop", &plan_loop, py::arg("start"), py::arg("goal"), py::arg("repeats"))
         .def("__repr__", [](const PlannerBinding& p) {
             return "<osmag.Planner '" + p.profile_name + "' on '" + p.map->path + "'>";

@@ -34,6 +34,7 @@ int run(const PrepareOptions& o) {
     if (!profile) return exit_fatal;
     const auto t0 = std::chrono::steady_clock::now();
     const auto map = load_map(o.map);
+    map->document.drop_source_layout();  // nothing is written back as XML: a third of a big map's document
     model::BuildOptions build;
     if (!o.map.origin.empty()) build.origin = map->graph.frame().origin();
     planning::PlannerOptions options;

@@ -10,6 +10,13 @@ namespace osmag::costs {
 
 namespace {
 
+void check_sites(const BinaryReader& in, const std::vector<Site>& sites) {
+    for (const auto& site : sites) {
+        if (!(site.t >= 0.0 && site.t <= 1.0)) in.fail("site parameter outside [0, 1]");
+        in.check_points(std::vector<LocalPoint>{site.a, site.b}, "site");
+    }
+}
+
 void put_costs(BinaryWriter& out, const AreaCosts& c) {
     out.put(c.area);
     out.put_vector(c.passages);
@@ -44,8 +51,9 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
         in.fail("cost table of area " + std::to_string(c.area) + " has the wrong sizes");
     for (const auto r : c.reasons)
         if (r >= 8) in.fail("unknown reason number");
-    for (const double m : c.matrix)
-        if (std::isnan(m) || m < 0) in.fail("cost matrix entry not a length");
+    for (const double m : c.matrix) in.check_cost(m, "cost matrix");
+    in.check_points(c.crossing_points, "crossing points");
+    check_sites(in, c.crossing_sites);
     c.problems = in.get_diagnostics("cost problems");
     if (in.get_bool("stored paths")) {
         std::vector<std::vector<LocalPoint>> paths(in.get_count("stored paths", 4));
@@ -86,8 +94,8 @@ std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::Area
     // Without a radius there is one planner (rebuilt from the polygon) or none.
     for (const int k : r->site_planner)
         if (k < -1 || k >= static_cast<int>(r->planner_count())) in.fail("site planner out of range");
-    for (const auto& site : r->sites)
-        if (!(site.t >= 0.0 && site.t <= 1.0)) in.fail("site parameter outside [0, 1]");
+    check_sites(in, r->sites);
+    in.check_points(r->outline, "free-space outline");
     return r;
 }
 

@@ -21,10 +21,13 @@ void get_levels(BinaryReader& in, LevelSet& levels, std::string& text, std::opti
     auto values = in.get_vector<double>("levels");
     for (std::size_t k = 0; k < values.size(); ++k)
         if (!std::isfinite(values[k]) || (k > 0 && !(values[k - 1] < values[k]))) in.fail("levels not ascending");
+    for (const double v : values)
+        if (!(std::abs(v) <= 1e6)) in.fail("level out of range");
     levels = LevelSet(std::move(values));
     text = in.get_string("level text");
     const bool has_height = in.get_bool("height");
     const double value = in.get<double>("height");
+    if (has_height && !(value > 0.0 && value < 1e6)) in.fail("height out of range");
     if (has_height) height = value;
 }
 
@@ -80,6 +83,7 @@ Area get_area(BinaryReader& in, AreaIndex index, std::uint32_t areas, std::uint3
     in.check_indices(a.children, areas, "child");
     a.node_ids = in.get_vector<io::ElementId>("area nodes");
     a.polygon = in.get_vector<LocalPoint>("polygon");
+    in.check_points(a.polygon, "polygon");
     a.closed = in.get_bool("closed");
     a.passages = in.get_vector<PassageIndex>("area passages");
     in.check_indices(a.passages, passages, "area passage");
@@ -110,11 +114,44 @@ Passage get_passage(BinaryReader& in, PassageIndex index, std::uint32_t areas, s
     p.name = in.get_string("name");
     p.node_ids = in.get_vector<io::ElementId>("passage nodes");
     p.points = in.get_vector<LocalPoint>("passage points");
+    in.check_points(p.points, "passage points");
     p.from = get_reference(in, areas);
     p.to = get_reference(in, areas);
     get_levels(in, p.levels, p.level_text, p.height);
     p.line = in.get<std::int32_t>("line");
     return p;
+}
+
+/// The hierarchy is a forest as the builder leaves it: parents acyclic, children the
+/// areas naming them, roots the parentless, leaves the childless (queries walk up it).
+void check_hierarchy(BinaryReader& in, const std::vector<Area>& areas, const std::vector<AreaIndex>& roots,
+                     const std::vector<AreaIndex>& leaves) {
+    const std::size_t n = areas.size();
+    std::vector<char> state(n, 0);  // 0 unseen, 1 on the current walk, 2 known to end at a root
+    std::vector<AreaIndex> walk;
+    for (AreaIndex start = 0; start < n; ++start) {
+        walk.clear();
+        for (AreaIndex x = start; x != no_index && state[x] != 2; x = areas[x].parent) {
+            if (state[x] == 1) in.fail("the hierarchy has a cycle");
+            state[x] = 1;
+            walk.push_back(x);
+        }
+        for (const AreaIndex x : walk) state[x] = 2;
+    }
+    std::size_t children = 0, parentless = 0, childless = 0;
+    for (const auto& a : areas) {
+        for (const AreaIndex c : a.children)
+            if (areas[c].parent != a.index) in.fail("a child that names another parent");
+        children += a.children.size();
+        parentless += a.parent == no_index;
+        childless += a.children.empty();
+    }
+    if (children != n - parentless || roots.size() != parentless || leaves.size() != childless)
+        in.fail("the hierarchy's children, roots or leaves do not match the parents");
+    for (const AreaIndex r : roots)
+        if (areas[r].parent != no_index) in.fail("a root with a parent");
+    for (const AreaIndex l : leaves)
+        if (!areas[l].children.empty()) in.fail("a leaf with children");
 }
 
 }  // namespace
@@ -162,6 +199,9 @@ void AreaGraph::load_nodes(BinaryReader& in) {
     node_valid_ = in.get_bools("node flags");
     if (node_points_.size() != node_ids_.size() || node_valid_.size() != node_ids_.size())
         in.fail("node tables of different sizes");
+    for (std::size_t i = 0; i < node_points_.size(); ++i)
+        if (node_valid_[i] && !(std::abs(node_points_[i].x) <= 4e7 && std::abs(node_points_[i].y) <= 4e7))
+            in.fail("node point out of range");
 }
 
 AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
@@ -184,10 +224,12 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
     g.leaves_ = in.get_vector<AreaIndex>("leaves");
     in.check_indices(g.roots_, areas, "root");
     in.check_indices(g.leaves_, areas, "leaf");
+    check_hierarchy(in, g.areas_, g.roots_, g.leaves_);
     g.depth_ = in.get<std::uint64_t>("depth");
     const std::size_t levels = in.get_count("levels", 12);
     for (std::size_t k = 0; k < levels; ++k) {
         const double level = in.get<double>("level");
+        if (!(std::abs(level) <= 1e6)) in.fail("level out of range");
         auto& members = g.by_level_[level];
         members = in.get_vector<AreaIndex>("level members");
         in.check_indices(members, areas, "level member");
@@ -201,7 +243,12 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
         g.floor_heights_[floor] = in.get<double>("floor height");
     }
     g.default_floor_height_ = in.get<double>("default floor height");
+    if (!(g.default_floor_height_ > 0.0 && g.default_floor_height_ < 1e6)) in.fail("floor height out of range");
+    for (const auto& [floor, height] : g.floor_heights_)
+        if (!(height > 0.0 && height < 1e6)) in.fail("floor height out of range");
     g.all_levels_ = in.get_vector<double>("all levels");
+    for (const double level : g.all_levels_)
+        if (!(std::abs(level) <= 1e6)) in.fail("level out of range");
     g.load_nodes(in);
     in.expect_end();
     // Planning needs no index: they are built when something first looks an element up.

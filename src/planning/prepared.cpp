@@ -39,6 +39,18 @@ std::vector<TagRule> get_rules(BinaryReader& in) {
     return rules;
 }
 
+// What parse_profile allows (speeds > 0, times and factors finite), and a point robot.
+void check_profile(const BinaryReader& in, const Profile& p) {
+    const auto speed = [](double v) { return v > 0.0 && v < 1e6; };
+    const auto time = [](double v) { return v >= 0.0 && v < 1e12; };
+    bool ok = speed(p.speed_mps) && (!p.stairs_speed_mps || speed(*p.stairs_speed_mps)) && time(p.elevator_wait_s) &&
+              speed(p.elevator_speed_mps) && p.radius_m == 0.0 && p.max_step_m >= 0.0;
+    for (const auto* rules : {&p.forbidden, &p.penalties_s})
+        for (const auto& r : *rules) ok = ok && time(r.value);
+    for (const auto& r : p.factors) ok = ok && r.value > 0.0 && r.value < 1e12;
+    if (!ok) in.fail("profile values out of range");
+}
+
 void put_profile(BinaryWriter& out, const Profile& p) {
     out.put_string(p.name);
     out.put(p.speed_mps);
@@ -69,6 +81,7 @@ Profile get_profile(BinaryReader& in) {
     p.forbidden = get_rules(in);
     p.factors = get_rules(in);
     p.penalties_s = get_rules(in);
+    check_profile(in, p);
     return p;
 }
 
@@ -105,6 +118,7 @@ void put_query_options(BinaryWriter& out, const PlannerOptions& o) {
 void get_query_options(BinaryReader& in, PlannerOptions& o) {
     o.refine = in.get_bool("refine");
     o.snap_distance_m = in.get<double>("snap distance");
+    if (!(o.snap_distance_m >= 0.0 && o.snap_distance_m < 1e3)) in.fail("snap distance out of range");
     o.lazy_joins = in.get_bool("lazy joins");
     o.funnel = in.get_bool("funnel");
 }

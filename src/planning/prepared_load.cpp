@@ -21,38 +21,33 @@
 
 namespace osmag::planning {
 
-namespace {
-
-constexpr const auto& magic = prepared_magic;
-constexpr std::size_t prefix_size = prepared_prefix_size;
-
-using Kind = PreparedError::Kind;
-
-/// A read-only mapping of a whole file (MAP_POPULATE: read in one pass).
+/// A read-only mapping of a whole file (MAP_POPULATE: read in one pass), or bytes in
+/// memory that it does not own.
 class MappedFile {
 public:
+    MappedFile(const char* data, std::size_t size) : data_(data), size_(size), owned_(false) {}
     /// `populate`: read the whole file in now (MAP_POPULATE), for a reader of all of it.
     MappedFile(const std::string& path, bool populate) {
         const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) throw PreparedError(Kind::unreadable, path + ": " + std::strerror(errno));
+        if (fd < 0) throw PreparedError(PreparedError::Kind::unreadable, path + ": " + std::strerror(errno));
         struct stat st {};
         if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
             ::close(fd);
-            throw PreparedError(Kind::unreadable, path + ": not a regular file");
+            throw PreparedError(PreparedError::Kind::unreadable, path + ": not a regular file");
         }
         size_ = static_cast<std::size_t>(st.st_size);
         if (size_ > 0) {
             void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd, 0);
             if (p == MAP_FAILED) {
                 ::close(fd);
-                throw PreparedError(Kind::unreadable, path + ": cannot be mapped: " + std::strerror(errno));
+                throw PreparedError(PreparedError::Kind::unreadable, path + ": cannot be mapped: " + std::strerror(errno));
             }
             data_ = static_cast<const char*>(p);
         }
         ::close(fd);
     }
     ~MappedFile() {
-        if (data_) ::munmap(const_cast<char*>(data_), size_);
+        if (data_ && owned_) ::munmap(const_cast<char*>(data_), size_);
     }
     MappedFile(const MappedFile&) = delete;
     MappedFile& operator=(const MappedFile&) = delete;
@@ -62,6 +57,7 @@ public:
     /// cache's: reading them again would fault them back in), so that the mapping and
     /// the structures read from it are not both resident at the peak.
     void release(const BinaryReader& section) const {
+        if (!owned_) return;
         const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
         const auto begin = reinterpret_cast<std::uintptr_t>(section.data());
         const auto first = (begin + page - 1) / page * page, last = (begin + section.size()) / page * page;
@@ -71,7 +67,21 @@ public:
 private:
     const char* data_ = nullptr;
     std::size_t size_ = 0;
+    bool owned_ = true;
 };
+
+
+/// Planner's friend: the load itself (Planner::load_prepared, load_prepared_bytes).
+struct PreparedLoader {
+    static PreparedPlanner load(const MappedFile& file, const std::string& path, const LoadPreparedOptions& options);
+};
+
+namespace {
+
+constexpr const auto& magic = prepared_magic;
+constexpr std::size_t prefix_size = prepared_prefix_size;
+
+using Kind = PreparedError::Kind;
 
 template <class T>
 T read_at(const char* data, std::size_t offset) {
@@ -206,12 +216,23 @@ Planner::Planner() : impl_(std::make_unique<Impl>()) {}
 
 PreparedPlanner Planner::load_prepared(const std::string& path) { return load_prepared(path, {}); }
 
+PreparedPlanner Planner::load_prepared(const std::string& path, const LoadPreparedOptions& options) {
+    const MappedFile file(path, true);
+    return PreparedLoader::load(file, path, options);
+}
+
+PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::string& name,
+                                             const LoadPreparedOptions& options) {
+    const MappedFile file(bytes.data(), bytes.size());
+    return PreparedLoader::load(file, name, options);
+}
+
 // The graph and the search tables are read on this thread; beside them, on a second one,
 // the checksums (the payload's, the source map's), the document's ways and the cells.
 // Every section is checked on its own (bounds, indices), so reading before the checksum
 // is known is safe; a checksum mismatch is reported in preference to what it caused.
-PreparedPlanner Planner::load_prepared(const std::string& path, const LoadPreparedOptions& options) {
-    const MappedFile file(path, true);
+PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& path,
+                                     const LoadPreparedOptions& options) {
     BinaryReader payload = payload_reader(path, file);
     PreparedPlanner out;
     out.info = parse_info(path, file, payload);

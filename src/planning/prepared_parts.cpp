@@ -60,6 +60,8 @@ void PassageGraph::load(BinaryReader& in) {
     check_size(in, dead_end, np, "dead ends");
     check_size(in, edge_begin, np + 1, "edge offsets");
     if (!(lower_bound >= 0.0) || !std::isfinite(lower_bound)) in.fail("lower bound not a cost");
+    for (const double p : penalty) in.check_cost(p, "penalty");
+    for (const double s : passage_seconds) in.check_cost(s, "passage time");
     for (std::size_t a = 0; a < na; ++a)
         if (component[a] != none ? component[a] >= component_size_of.size() : table[a] != nullptr)
             in.fail("component of area " + std::to_string(a) + " out of range");
@@ -91,6 +93,7 @@ void Landmarks::load(BinaryReader& in, const PassageGraph& passages) {
     const std::size_t np = passages.crossing.size();
     in.check_indices(landmarks_, static_cast<std::uint32_t>(np), "landmark");
     if (cost_.size() != np * landmarks_.size()) in.fail("landmark costs: wrong size");
+    for (const double c : cost_) in.check_cost(c, "landmark cost");
     in.expect_end();
 }
 
@@ -119,6 +122,7 @@ void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
         s.offset = in.get_vector<std::uint32_t>("boundary routes");
         s.hops = in.get_vector<Summary::Step>("boundary steps");
         in.check_indices(s.boundary, np, "boundary passage");
+        for (const double c : s.cost) in.check_cost(c, "boundary cost");
         if (!std::is_sorted(s.boundary.begin(), s.boundary.end())) in.fail("boundary not sorted");
         const std::size_t nb = s.boundary.size();
         if (s.cost.size() != nb * nb || s.offset.size() != (s.valid ? nb * nb + 1 : s.offset.size()))

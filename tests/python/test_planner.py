@@ -246,3 +246,39 @@ def test_table_cells_equal_plan(campus_planner):
     assert np.array_equal(rect.cost, campus_planner.table(points[:2], points[1:], threads=2).cost)
     with pytest.raises(ValueError, match=r"destinations\[0\]"):
         campus_planner.table(points, np.array([(0, 0, 9)]))
+
+
+def test_prepared_planner_answers_as_the_one_saved(tmp_path, campus):
+    planner = osmag.Planner(campus, "wheeled")
+    path = tmp_path / "campus.osmagp"
+    planner.save_prepared(path)
+    with pytest.raises(osmag.WriteError):
+        planner.save_prepared(path)  # never over a file without overwrite
+    planner.save_prepared(path, overwrite=True)
+    loaded = osmag.Planner.load_prepared(path)
+    assert loaded.profile == "wheeled"
+    assert loaded.stats["edges"] == planner.stats["edges"]
+    a, b = planner.plan((2, 2, 1), (58, 10, 2)), loaded.plan((2, 2, 1), (58, 10, 2))
+    assert a.found and b.found
+    assert b.cost == a.cost and b.length_m == a.length_m
+    assert np.array_equal(a.path, b.path)
+    assert [x.name for x in b.areas] == [x.name for x in a.areas]
+    unrefined = osmag.Planner.load_prepared(path, refine=False).plan((2, 2, 1), (58, 10, 2))
+    assert unrefined.refinement == "none"
+
+
+def test_prepared_planner_refusals(tmp_path, campus):
+    path = tmp_path / "campus.osmagp"
+    osmag.Planner(campus).save_prepared(path)
+    with pytest.raises(osmag.PreparedError) as mismatch:
+        osmag.Planner.load_prepared(path, profile="wheeled")
+    assert mismatch.value.kind == "mismatch"
+    with pytest.raises(osmag.PreparedError) as not_prepared:
+        osmag.Planner.load_prepared(campus.path)
+    assert not_prepared.value.kind == "not_prepared"
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2])
+    with pytest.raises(osmag.PreparedError) as truncated:
+        osmag.Planner.load_prepared(path)
+    assert truncated.value.kind == "truncated"
+    assert isinstance(truncated.value, osmag.Error)

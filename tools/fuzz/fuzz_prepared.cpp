@@ -1,0 +1,85 @@
+// libFuzzer harness: the prepared planner file's reader. Each input patches a valid
+// prepared file (of a generated 1 × 2 × 2 grid: stairs, hierarchy, cells) — a cut length,
+// then (offset, byte) pairs — and loads it, mostly without the payload checksum, so that
+// the structure checks behind it are what is fuzzed. Only PreparedError may leave the
+// reader; a planner that loads answers a route, a table and its route graph.
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "fuzz_support.hpp"
+#include "generator/map_generator.hpp"
+#include "osmag/io/writer.hpp"
+#include "osmag/planning/planner.hpp"
+#include "osmag/planning/prepared.hpp"
+#include "osmag/planning/profile.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The valid file every input starts from, prepared once.
+const std::string& prepared_bytes() {
+    static const std::string bytes = [] {
+        const fs::path dir = fs::temp_directory_path() / ("osmag-fuzz-prepared-" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        const std::string map_path = (dir / "grid.osm").string(), path = (dir / "grid.osmagp").string();
+        osmag::io::write_file(osmag::mapgen::generate_map({1, 2, 2}).document, map_path, {true});
+        const auto map = osmag::model::Map::load(map_path);
+        const osmag::planning::Planner planner(
+            map->graph, osmag::planning::make_cost_model(*osmag::planning::builtin_profile("pedestrian")));
+        planner.save_prepared(path, map_path, {}, true);
+        std::ifstream in(path, std::ios::binary);
+        std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        fs::remove_all(dir);
+        return data;
+    }();
+    return bytes;
+}
+
+// A point inside leaf `k` (modulo the leaves): its first vertex pulled towards the third.
+osmag::planning::PlacePoint place(const osmag::model::AreaGraph& graph, std::size_t k) {
+    const auto& leaves = graph.leaves();
+    const auto& area = graph.area(leaves[k % leaves.size()]);
+    if (area.polygon.size() < 3) return {};
+    const auto a = area.polygon[0], c = area.polygon[2];
+    return {a.x + 0.3 * (c.x - a.x), a.y + 0.3 * (c.y - a.y), area.levels.empty() ? 0.0 : area.levels.lowest()};
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace osmag;
+    std::string bytes = prepared_bytes();
+    if (size < 4) return 0;
+    // Byte 0: bit 0 verifies the checksum; bytes 1-3: where to cut (0xffffff: nowhere).
+    const bool verify = data[0] & 1;
+    const std::size_t cut = data[1] | (data[2] << 8) | (std::size_t(data[3]) << 16);
+    for (std::size_t k = 4; k + 3 <= size; k += 3) {
+        const std::size_t at = (data[k] | (data[k + 1] << 8)) * 7 % bytes.size();
+        bytes[at] = static_cast<char>(data[k + 2]);
+    }
+    if (cut != 0xffffff) bytes.resize(cut % (bytes.size() + 1));
+    planning::LoadPreparedOptions options;
+    options.verify_checksum = verify;
+    try {
+        const auto loaded = planning::Planner::load_prepared_bytes(bytes, "fuzz.osmagp", options);
+        const auto& graph = loaded.map->graph;
+        OSMAG_FUZZ_CHECK(loaded.planner != nullptr);
+        if (graph.leaves().empty()) return 0;
+        const auto from = place(graph, data[0] >> 1), to = place(graph, size);
+        const auto route = loaded.planner->plan(from, to);
+        if (route.found) OSMAG_FUZZ_CHECK(route.cost >= 0 && !route.path.empty());
+        const auto table = loaded.planner->table({from, to}, {to});
+        OSMAG_FUZZ_CHECK(table.cells.size() == 2);
+        (void)loaded.planner->route_graph();
+        (void)graph.resolve_element("way/" + std::to_string(graph.areas().front().way_id));
+    } catch (const planning::PreparedError&) {
+    }
+    return 0;
+}
