@@ -511,6 +511,12 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
     return paths;
 }
 
+std::shared_ptr<const void> TraversalCosts::table_handle(AreaIndex area) const {
+    const auto found = impl_->by_area.find(area);
+    if (found == impl_->by_area.end()) return nullptr;
+    return impl_->results[found->second];
+}
+
 const AreaResult& TraversalCosts::Impl::result_of(AreaIndex area) const {
     const auto found = by_area.find(area);
     if (found == by_area.end())

@@ -15,18 +15,20 @@ std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, 
     tables_.clear();
     tables_.resize(na);
     crossing_cell_.assign(na, {});
-    way_ids_.assign(na, 0);
+    sources_.assign(na, nullptr);
     if (reused) *reused = 0;
     if (passages.model->radius_m() != 0.0) return 0;
-    // Which earlier cells each area may take: those of its way, claimed once (a way id
-    // the map repeats gets them for its first area only).
+    // Which earlier cells each area may take: those cut from the very cost table it has
+    // now (update() reused it: same way, polygon, passage points and options, so the same
+    // free space and kept points), claimed once.
     std::vector<AreaIndex> source(na, model::no_index);
     if (previous) {
-        std::unordered_map<io::ElementId, AreaIndex> before;
+        std::unordered_map<const void*, AreaIndex> before;
         for (AreaIndex a = 0; a < previous->tables_.size(); ++a)
-            if (previous->tables_[a]) before.emplace(previous->way_ids_[a], a);
+            if (previous->tables_[a]) before.emplace(previous->sources_[a].get(), a);
         for (AreaIndex area = 0; area < na; ++area) {
-            const auto old = before.find(passages.graph->area(area).way_id);
+            const auto handle = passages.costs->table_handle(area);
+            const auto old = handle ? before.find(handle.get()) : before.end();
             if (old == before.end()) continue;
             source[area] = old->second;
             before.erase(old);
@@ -46,49 +48,38 @@ std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, 
     return built;
 }
 
-std::optional<AreaCells::Input> AreaCells::input_of(AreaIndex area) const {
-    const auto* table = passages_->table[area];
-    if (!table) return std::nullopt;
-    const auto outline = passages_->costs->free_space_outline(area);
-    if (!outline || !outline->simple) return std::nullopt;
-    // The passages' nodes stay vertices, so that a door is one edge.
-    Input input{*outline->ring, {}};
-    for (const PassageIndex p : table->passages)
-        for (const auto& point : passages_->graph->passage(p).points) input.keep.push_back(point);
-    return input;
-}
-
-void AreaCells::remember_inputs() {
-    inputs_.assign(tables_.size(), {});
-    for (AreaIndex area = 0; area < tables_.size(); ++area)
-        if (tables_[area])
-            if (auto input = input_of(area)) inputs_[area] = std::move(*input);
-}
-
 bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source) {
     const auto& graph = *passages_->graph;
     const auto* table = passages_->table[area];
-    auto input = input_of(area);
-    if (!input) return false;
+    if (!table) return false;
     std::unique_ptr<geometry::ConvexCells> cells;
-    bool taken = false;
-    if (source != model::no_index && source < previous->inputs_.size() && previous->inputs_[source].ring == input->ring &&
-        previous->inputs_[source].keep == input->keep) {
+    const bool taken = source != model::no_index;
+    if (taken) {
         cells = std::move(previous->tables_[source]);
-        taken = true;
     } else {
-        cells = std::make_unique<geometry::ConvexCells>(input->ring, input->keep);
+        const auto outline = passages_->costs->free_space_outline(area);
+        if (!outline || !outline->simple) return false;
+        // The passages' nodes stay vertices, so that a door is one edge.
+        std::vector<LocalPoint> keep;
+        for (const PassageIndex p : table->passages)
+            for (const auto& point : graph.passage(p).points) keep.push_back(point);
+        cells = std::make_unique<geometry::ConvexCells>(*outline->ring, keep);
     }
     if (!cells->valid()) return taken;
+    locate_crossings(area, *cells);
+    tables_[area] = std::move(cells);
+    sources_[area] = passages_->costs->table_handle(area);
+    return taken;
+}
+
+void AreaCells::locate_crossings(AreaIndex area, const geometry::ConvexCells& cells) {
+    const auto* table = passages_->table[area];
     auto& cells_of_sites = crossing_cell_[area];
     cells_of_sites.assign(table->size(), -1);
     for (std::size_t i = 0; i < table->size(); ++i) {
         if (!table->passage_status[i].empty()) continue;
-        if (const auto c = cells->locate(table->crossing_sites[i])) cells_of_sites[i] = static_cast<std::int32_t>(*c);
+        if (const auto c = cells.locate(table->crossing_sites[i])) cells_of_sites[i] = static_cast<std::int32_t>(*c);
     }
-    tables_[area] = std::move(cells);
-    way_ids_[area] = graph.area(area).way_id;
-    return taken;
 }
 
 std::vector<LocalPoint> AreaCells::path(AreaIndex area, const geometry::Site& from, const geometry::Site& to,

@@ -22,8 +22,8 @@ public:
     /// passages' nodes kept as vertices, so that a door is one edge) when the model's
     /// robot is a point; none otherwise. Returns the number of leaves with cells.
     /// The same, taking the cells of an area from `previous` (the cells of the map before
-    /// an edit: Planner::update) when the same way has the same free space and passage
-    /// points there; they are moved out of it. `reused` counts those. Areas are cut on
+    /// an edit: Planner::update) when its cost table is the one they were cut from
+    /// (TraversalCosts::update reused it); they are moved out of it. `reused` counts those. Areas are cut on
     /// `threads` threads (0: every core); the cells do not depend on it.
     std::size_t build(const PassageGraph& passages, AreaCells* previous = nullptr, std::size_t* reused = nullptr,
                       unsigned threads = 1);
@@ -34,11 +34,6 @@ public:
     void save(BinaryWriter& out) const;
     void read(BinaryReader& in);
     void check(const BinaryReader& in, const PassageGraph& passages);
-
-    /// What each area's cells were cut from, computed from the tables they were built on,
-    /// for the next build(previous) (Planner::update calls it first): not kept otherwise
-    /// (a ring per area, as large as the outlines).
-    void remember_inputs();
 
     /// The cells of `area`, or nullptr when it has none.
     const geometry::ConvexCells* cells(AreaIndex area) const {
@@ -55,23 +50,18 @@ public:
                                  std::size_t i = npos, std::size_t j = npos) const;
 
 private:
-    /// One area's cells, taken from previous's area `source` when it was cut from the same
-    /// input (whether they were); source may be no_index.
+    /// One area's cells, taken from previous's area `source` (whether they were); source
+    /// may be no_index.
     bool build_area(AreaIndex area, AreaCells* previous, AreaIndex source);
+    /// crossing_cell_ of `area`.
+    void locate_crossings(AreaIndex area, const geometry::ConvexCells& cells);
 
     const PassageGraph* passages_ = nullptr;
     std::vector<std::unique_ptr<geometry::ConvexCells>> tables_;  // per area
     std::vector<std::vector<std::int32_t>> crossing_cell_;        // per area and passage position; -1: none
-    /// What one area's cells are cut from: its free space's ring and the passages' nodes.
-    struct Input {
-        std::vector<LocalPoint> ring, keep;
-    };
-    std::optional<Input> input_of(AreaIndex area) const;
-
-    // Each area's way, and (remember_inputs) its Input: the key under which
-    // Planner::update reuses the cells.
-    std::vector<Input> inputs_;
-    std::vector<io::ElementId> way_ids_;
+    // Per area: the cost table the cells were cut from (TraversalCosts::table_handle),
+    // held so that its identity stays unique: Planner::update reuses the cells for it.
+    std::vector<std::shared_ptr<const void>> sources_;
 };
 
 }  // namespace osmag::planning

@@ -49,7 +49,6 @@ void PlannerCore::build(bool compute_costs) {
 
 std::size_t PlannerCore::update(const model::AreaGraph& next) {
     const auto t0 = std::chrono::steady_clock::now();
-    cells.remember_inputs();  // while the tables are still those the cells were cut from
     std::vector<io::ElementId> blocked_areas, blocked_passages;
     for (AreaIndex a = 0; a < passages.blocked.size(); ++a)
         if (passages.blocked[a]) blocked_areas.push_back(graph->area(a).way_id);

@@ -150,7 +150,7 @@ BinaryReader payload_reader(const std::string& path, const MappedFile& file) {
     return BinaryReader(file.data() + prefix_size, file.size() - prefix_size, path);
 }
 
-PreparedInfo parse_info(const std::string& path, const MappedFile& file, BinaryReader& payload) {
+PreparedInfo parse_info(const MappedFile& file, BinaryReader& payload) {
     PreparedInfo info;
     info.payload_size = read_at<std::uint64_t>(file.data(), 16);
     info.payload_checksum = read_at<std::uint64_t>(file.data(), 24);
@@ -161,7 +161,6 @@ PreparedInfo parse_info(const std::string& path, const MappedFile& file, BinaryR
     } catch (const ArchiveError& e) {
         throw PreparedError(Kind::corrupt, std::string(e.what()) + "; run osmag prepare again");
     }
-    (void)path;
     return info;
 }
 
@@ -209,7 +208,7 @@ bool is_prepared_file(const std::string& path) {
 PreparedInfo read_prepared_info(const std::string& path) {
     const MappedFile file(path, false);
     BinaryReader payload = payload_reader(path, file);
-    return parse_info(path, file, payload);
+    return parse_info(file, payload);
 }
 
 Planner::Planner() : impl_(std::make_unique<Impl>()) {}
@@ -235,8 +234,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
                                      const LoadPreparedOptions& options) {
     BinaryReader payload = payload_reader(path, file);
     PreparedPlanner out;
-    out.info = parse_info(path, file, payload);
-    check_request(path, out.info, options);
+    out.info = parse_info(file, payload);
     const std::string source = source_to_check(out.info, options);
     out.source_checked = !source.empty();
     out.map = std::make_unique<model::Map>();
@@ -282,6 +280,8 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     } catch (...) {
         rethrow_prepared(std::current_exception(), path);
     }
+    // Known good now (checksum, source): a mismatch is the profile's, not damage's.
+    check_request(path, out.info, options);
     if (failed) rethrow_prepared(failed, path);
     try {
         core.finish_load(*sections);

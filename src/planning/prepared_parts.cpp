@@ -155,20 +155,18 @@ void AreaCells::save(BinaryWriter& out) const {
         out.put_bool(tables_[a] != nullptr);
         if (tables_[a]) tables_[a]->save(out);
         out.put_vector(crossing_cell_[a]);
-        out.put(way_ids_[a]);
     }
 }
 
 void AreaCells::read(BinaryReader& in) {
-    const std::size_t na = in.get_count("cell tables", 13);
+    const std::size_t na = in.get_count("cell tables", 5);
     tables_.clear();
     tables_.resize(na);
     crossing_cell_.assign(na, {});
-    way_ids_.assign(na, 0);
+    sources_.assign(na, nullptr);
     for (std::size_t a = 0; a < na; ++a) {
         if (in.get_bool("cells")) tables_[a] = std::make_unique<geometry::ConvexCells>(geometry::ConvexCells::load(in));
         crossing_cell_[a] = in.get_vector<std::int32_t>("crossing cells");
-        way_ids_[a] = in.get<io::ElementId>("cell way");
         const std::size_t cells = tables_[a] ? tables_[a]->cell_count() : 0;
         for (const auto c : crossing_cell_[a])
             if (c < -1 || c >= static_cast<std::int64_t>(cells)) in.fail("crossing cell out of range");
@@ -183,6 +181,7 @@ void AreaCells::check(const BinaryReader& in, const PassageGraph& passages) {
     for (std::size_t a = 0; a < na; ++a) {
         if (tables_[a] && !passages.table[a]) in.fail("cells for an area without a cost table");
         if (tables_[a] && crossing_cell_[a].size() != passages.table[a]->size()) in.fail("crossing cells: wrong size");
+        if (tables_[a]) sources_[a] = passages.costs->table_handle(static_cast<AreaIndex>(a));
     }
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -129,6 +130,17 @@ public:
     /// Fails unless every byte was read.
     void expect_end() const {
         if (!at_end()) fail("unread bytes at the end of the section");
+    }
+    /// Checks that every point's x and y are finite and within `limit` metres of the
+    /// origin (a map's local frame spans at most the Earth), for types with x and y.
+    template <class P>
+    void check_points(const std::vector<P>& points, const char* what, double limit = 4e7) const {
+        for (const auto& p : points)
+            if (!(std::abs(p.x) <= limit && std::abs(p.y) <= limit)) fail(std::string(what) + ": a coordinate out of range");
+    }
+    /// Checks that `value` is a cost: at least 0 (+infinity allowed), not NaN.
+    void check_cost(double value, const char* what) const {
+        if (!(value >= 0.0)) fail(std::string(what) + ": not a cost");
     }
     /// Checks that every value of `indices` is below `bound`.
     void check_indices(const std::vector<std::uint32_t>& indices, std::uint32_t bound, const char* what,

@@ -180,6 +180,12 @@ public:
     /// when the area has no table.
     std::optional<FreeSpaceOutline> free_space_outline(AreaIndex area) const;
 
+    /// The area's computed table as an opaque handle: handles are equal exactly when
+    /// update() reused the table (same way, polygon, passage points and options), and
+    /// holding one keeps that table alive (so its identity is not reused). nullptr when
+    /// the area has none. O(1).
+    std::shared_ptr<const void> table_handle(AreaIndex area) const;
+
     /// The tables as the prepared planner file holds them (planning/prepared.hpp).
     /// Precondition: computed with radius 0 (a radius's free-space components are not
     /// stored: throws ArchiveError). O(size).

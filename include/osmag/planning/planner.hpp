@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "osmag/core/diagnostic.hpp"
@@ -294,11 +295,16 @@ public:
     /// profile or options than asked for. O(size).
     static PreparedPlanner load_prepared(const std::string& path, const LoadPreparedOptions& options);
     static PreparedPlanner load_prepared(const std::string& path);
+    /// The same from a prepared file's bytes in memory (they need not outlive the call);
+    /// `name` names it in messages.
+    static PreparedPlanner load_prepared_bytes(std::string_view bytes, const std::string& name,
+                                               const LoadPreparedOptions& options);
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     Planner();
+    friend struct PreparedLoader;  // prepared_load.cpp
 };
 
 /// An element reference as "way/<id>".
