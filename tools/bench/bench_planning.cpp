@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/planning/planner.hpp"
@@ -223,14 +224,6 @@ void BM_PassageToPassageRealMap(benchmark::State& state) {
 }
 BENCHMARK(BM_PassageToPassageRealMap)->Unit(benchmark::kMicrosecond);
 
-std::size_t peak_rss_kib() {
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-        if (line.rfind("VmHWM:", 0) == 0) return std::stoul(line.substr(6));
-    return 0;
-}
-
 /// Load + precompute on the generated map of $OSMAG_BENCH_GRID, then 200 queries between
 /// random points and 200 passage-to-passage searches. flat: 0 hierarchical, 1 flat search.
 /// plain: 0 the default options (ALT landmarks, dead-end doors skipped), 1 without them
@@ -273,7 +266,7 @@ void BM_PlanGeneratedGrid(benchmark::State& state) {
     }
     state.counters["areas"] = static_cast<double>(map->graph.areas().size());
     state.counters["load_precompute_s"] = precompute_s;
-    state.counters["peak_rss_mib"] = static_cast<double>(peak_rss_kib()) / 1024.0;
+    state.counters["peak_rss_mib"] = static_cast<double>(osmag::bench::peak_rss_kib()) / 1024.0;
 }
 BENCHMARK(BM_PlanGeneratedGrid)
     ->ArgsProduct({{0, 1}, {0, 1}})

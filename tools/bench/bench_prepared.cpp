@@ -31,14 +31,6 @@ std::string prepared_path(const std::string& name) {
     return (fs::temp_directory_path() / ("osmag-bench-" + name + ".osmagp")).string();
 }
 
-std::size_t peak_rss_kib() {
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-        if (line.rfind("VmHWM:", 0) == 0) return std::stoul(line.substr(6));
-    return 0;
-}
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -109,7 +101,7 @@ void BM_LoadPreparedGeneratedGrid(benchmark::State& state) {
     state.counters["check_ms"] = check_ms;
     state.counters["first_route_ms"] = route_ms;
     state.counters["file_mb"] = static_cast<double>(fs::file_size(path)) / 1e6;
-    state.counters["peak_rss_mib"] = static_cast<double>(peak_rss_kib()) / 1024.0;
+    state.counters["peak_rss_mib"] = static_cast<double>(osmag::bench::peak_rss_kib()) / 1024.0;
 }
 BENCHMARK(BM_LoadPreparedGeneratedGrid)->Unit(benchmark::kMillisecond)->Iterations(1);
 

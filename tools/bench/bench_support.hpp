@@ -3,7 +3,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -12,6 +14,15 @@
 namespace osmag::bench {
 
 inline std::string real_map_path() { return std::string(OSMAG_REAL_DATA_DIR) + "/ShanghaiTech_merge_2.osm"; }
+
+/// The process's peak resident set (VmHWM) in KiB, 0 when unknown.
+inline std::size_t peak_rss_kib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stoul(line.substr(6));
+    return 0;
+}
 
 /// The real map with its model, or nullptr after marking the benchmark skipped.
 inline std::unique_ptr<model::Map> load_real_map(benchmark::State& state) {
