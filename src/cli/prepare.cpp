@@ -3,6 +3,7 @@
 // XML takes (OSRM's extract → routed). docs/planning.md, "The prepared planner file".
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "command.hpp"
@@ -50,11 +51,10 @@ int run(const PrepareOptions& o) {
         std::cerr << "osmag prepare: " << e.what() << '\n';
         return exit_fatal;
     }
-    const auto info = planning::read_prepared_info(o.output);
     char line[256];
     std::snprintf(line, sizeof line, "%zu areas, %zu passages, %zu edges; %.1f MB; built in %.2f s, written in %.2f s",
                   map->graph.areas().size(), map->graph.passages().size(), planner.stats().edges,
-                  static_cast<double>(info.payload_size) / 1e6, built, seconds_since(t1));
+                  static_cast<double>(std::filesystem::file_size(o.output)) / 1e6, built, seconds_since(t1));
     std::cerr << "osmag prepare: " << o.output << " (profile " << profile->name << "): " << line << '\n';
     return exit_ok;
 }

@@ -13,7 +13,8 @@ namespace {
 void check_sites(const BinaryReader& in, const std::vector<Site>& sites) {
     for (const auto& site : sites) {
         if (!(site.t >= 0.0 && site.t <= 1.0)) in.fail("site parameter outside [0, 1]");
-        in.check_points(std::vector<LocalPoint>{site.a, site.b}, "site");
+        in.check_point(site.a.x, site.a.y, "site");
+        in.check_point(site.b.x, site.b.y, "site");
     }
 }
 

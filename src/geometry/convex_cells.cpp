@@ -488,10 +488,10 @@ ConvexCells ConvexCells::load(BinaryReader& in) {
     const auto n = static_cast<std::uint32_t>(im.vertices.size());
     const std::size_t count = im.boxes.size();
     in.check_points(im.vertices, "cell vertices");
-    for (const auto& box : im.boxes)
-        if (!(std::abs(box.min_x) <= 4e7 && std::abs(box.max_x) <= 4e7 && std::abs(box.min_y) <= 4e7 &&
-              std::abs(box.max_y) <= 4e7))
-            in.fail("cell box out of range");
+    for (const auto& box : im.boxes) {
+        in.check_point(box.min_x, box.min_y, "cell box");
+        in.check_point(box.max_x, box.max_y, "cell box");
+    }
     if (im.vertices.size() >= 0xffffffffu || im.cell_begin.size() != (count ? count + 1 : 0) ||
         im.parent.size() != count || im.depth.size() != count || im.parent_edge.size() != count ||
         im.edge_cell.size() != (count ? n : 0) || (im.valid && count == 0))

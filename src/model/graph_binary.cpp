@@ -200,8 +200,7 @@ void AreaGraph::load_nodes(BinaryReader& in) {
     if (node_points_.size() != node_ids_.size() || node_valid_.size() != node_ids_.size())
         in.fail("node tables of different sizes");
     for (std::size_t i = 0; i < node_points_.size(); ++i)
-        if (node_valid_[i] && !(std::abs(node_points_[i].x) <= 4e7 && std::abs(node_points_[i].y) <= 4e7))
-            in.fail("node point out of range");
+        if (node_valid_[i]) in.check_point(node_points_[i].x, node_points_[i].y, "node point");
 }
 
 AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {

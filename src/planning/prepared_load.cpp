@@ -78,9 +78,6 @@ struct PreparedLoader {
 
 namespace {
 
-constexpr const auto& magic = prepared_magic;
-constexpr std::size_t prefix_size = prepared_prefix_size;
-
 using Kind = PreparedError::Kind;
 
 template <class T>
@@ -92,9 +89,9 @@ T read_at(const char* data, std::size_t offset) {
 
 /// The prefix checked; returns the payload's size.
 std::uint64_t check_prefix(const std::string& path, const char* data, std::size_t size) {
-    if (size < sizeof magic || std::memcmp(data, magic, sizeof magic) != 0)
+    if (size < sizeof prepared_magic || std::memcmp(data, prepared_magic, sizeof prepared_magic) != 0)
         throw PreparedError(Kind::not_prepared, path + ": not a prepared planner file (run osmag prepare MAP)");
-    if (size < prefix_size) throw PreparedError(Kind::truncated, path + ": truncated in the header");
+    if (size < prepared_prefix_size) throw PreparedError(Kind::truncated, path + ": truncated in the header");
     const auto version = read_at<std::uint32_t>(data, 8);
     if (read_at<std::uint32_t>(data, 12) != prepared_byte_order_mark)
         throw PreparedError(Kind::version, path + ": written on a machine of another byte order; run osmag prepare again");
@@ -103,11 +100,11 @@ std::uint64_t check_prefix(const std::string& path, const char* data, std::size_
                                                ", this osmag reads format " + std::to_string(prepared_format_version) +
                                                "; run osmag prepare again");
     const auto payload = read_at<std::uint64_t>(data, 16);
-    if (payload > size - prefix_size)
+    if (payload > size - prepared_prefix_size)
         throw PreparedError(Kind::truncated, path + ": truncated: " + std::to_string(size) + " bytes, the header says " +
-                                                 std::to_string(prefix_size + payload) + "; run osmag prepare again");
-    if (payload < size - prefix_size)
-        throw PreparedError(Kind::corrupt, path + ": " + std::to_string(size - prefix_size - payload) +
+                                                 std::to_string(prepared_prefix_size + payload) + "; run osmag prepare again");
+    if (payload < size - prepared_prefix_size)
+        throw PreparedError(Kind::corrupt, path + ": " + std::to_string(size - prepared_prefix_size - payload) +
                                                " bytes after the end the header gives");
     return payload;
 }
@@ -147,7 +144,7 @@ void check_request(const std::string& path, const PreparedInfo& info, const Load
 /// A reader over the payload (after the prefix, which is checked).
 BinaryReader payload_reader(const std::string& path, const MappedFile& file) {
     check_prefix(path, file.data(), file.size());
-    return BinaryReader(file.data() + prefix_size, file.size() - prefix_size, path);
+    return BinaryReader(file.data() + prepared_prefix_size, file.size() - prepared_prefix_size, path);
 }
 
 PreparedInfo parse_info(const MappedFile& file, BinaryReader& payload) {
@@ -201,8 +198,8 @@ PlannerOptions loaded_options(const PreparedInfo& info, const LoadPreparedOption
 
 bool is_prepared_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    char head[sizeof magic] = {};
-    return in.read(head, sizeof head) && std::memcmp(head, magic, sizeof magic) == 0;
+    char head[sizeof prepared_magic] = {};
+    return in.read(head, sizeof head) && std::memcmp(head, prepared_magic, sizeof prepared_magic) == 0;
 }
 
 PreparedInfo read_prepared_info(const std::string& path) {
@@ -257,7 +254,8 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
         rethrow_prepared(std::current_exception(), path);
     }
     auto side = std::async(std::launch::async, [&] {
-        if (options.verify_checksum && checksum64(file.data() + prefix_size, out.info.payload_size) != out.info.payload_checksum)
+        const char* payload_bytes = file.data() + prepared_prefix_size;
+        if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
             throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
         if (!source.empty()) check_source(path, out.info, source);
         read_document_ways(*document, out.map->document);

@@ -125,7 +125,7 @@ void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
         for (const double c : s.cost) in.check_cost(c, "boundary cost");
         if (!std::is_sorted(s.boundary.begin(), s.boundary.end())) in.fail("boundary not sorted");
         const std::size_t nb = s.boundary.size();
-        if (s.cost.size() != nb * nb || s.offset.size() != (s.valid ? nb * nb + 1 : s.offset.size()))
+        if (s.cost.size() != nb * nb || (s.valid && s.offset.size() != nb * nb + 1))
             in.fail("summary tables: wrong size");
         for (std::size_t k = 0; k + 1 < s.offset.size(); ++k)
             if (s.offset[k] > s.offset[k + 1]) in.fail("summary routes not ascending");

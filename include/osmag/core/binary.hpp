@@ -131,12 +131,18 @@ public:
     void expect_end() const {
         if (!at_end()) fail("unread bytes at the end of the section");
     }
-    /// Checks that every point's x and y are finite and within `limit` metres of the
-    /// origin (a map's local frame spans at most the Earth), for types with x and y.
+    /// Metres from the origin no local coordinate exceeds: a map's frame spans at most the
+    /// Earth (40,000 km round).
+    static constexpr double max_coordinate = 4e7;
+    /// Checks that x and y are finite and within max_coordinate.
+    void check_point(double x, double y, const char* what) const {
+        if (!(std::abs(x) <= max_coordinate && std::abs(y) <= max_coordinate))
+            fail(std::string(what) + ": a coordinate out of range");
+    }
+    /// check_point for every point (types with x and y).
     template <class P>
-    void check_points(const std::vector<P>& points, const char* what, double limit = 4e7) const {
-        for (const auto& p : points)
-            if (!(std::abs(p.x) <= limit && std::abs(p.y) <= limit)) fail(std::string(what) + ": a coordinate out of range");
+    void check_points(const std::vector<P>& points, const char* what) const {
+        for (const auto& p : points) check_point(p.x, p.y, what);
     }
     /// Checks that `value` is a cost: at least 0 (+infinity allowed), not NaN.
     void check_cost(double value, const char* what) const {
