@@ -293,6 +293,7 @@ private:
             return;
         }
         for (const auto& ring : *components) result_->planners.emplace_back(ring);
+        result_->rings = *components;
         for (std::size_t i = 0; i < n_; ++i)
             if (c_.passage_status[i].empty()) assign_planner(i);
     }
@@ -540,8 +541,8 @@ std::optional<geometry::PolygonPath> TraversalCosts::shortest_path(AreaIndex are
                                                                    const Site& to) const {
     const AreaResult& result = impl_->result_of(area);
     if (result.planner_count() == 1) return result.planner(0).shortest_path(from, to);
-    for (const auto& planner : result.planners)
-        if (planner.locate(from) != PointLocation::outside) return planner.shortest_path(from, to);
+    for (std::size_t k = 0; k < result.planner_count(); ++k)
+        if (result.planner(k).locate(from) != PointLocation::outside) return result.planner(k).shortest_path(from, to);
     return std::nullopt;
 }
 
@@ -552,7 +553,9 @@ const geometry::PolygonShortestPaths* TraversalCosts::free_space(AreaIndex area)
 
 std::optional<FreeSpaceOutline> TraversalCosts::free_space_outline(AreaIndex area) const {
     const AreaResult& result = impl_->result_of(area);
-    if (result.rebuild) return FreeSpaceOutline{&result.outline, result.outline_simple};
+    if (result.rebuild)
+        return result.has_outline ? std::optional(FreeSpaceOutline{&result.outline, result.outline_simple})
+                                  : std::nullopt;
     if (result.planners.size() != 1 || !result.planners.front().valid()) return std::nullopt;
     return FreeSpaceOutline{&result.planners.front().ring(), result.planners.front().is_simple()};
 }

@@ -1,7 +1,9 @@
 // TraversalCosts::save / load: the cost tables in the prepared planner file
-// (planning/prepared.hpp). Point robots only: their free space is the area's polygon,
-// rebuilt when a query needs it, so nothing of CGAL's is stored.
+// (planning/prepared.hpp). Nothing of CGAL's is stored: an area's free space (its polygon,
+// or with a radius the components of the area shrunk by it) is rebuilt from its rings
+// when a query needs it.
 #include <cmath>
+#include <optional>
 
 #include "osmag/core/binary.hpp"
 #include "traversal_costs_impl.hpp"
@@ -65,17 +67,61 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
     return c;
 }
 
+// Where a result's planners are built from, in the file: a point robot's from the area's
+// polygon (not stored again), a robot with a radius from the stored free-space components.
+enum class RingSource : std::uint8_t { none = 0, polygon = 1, stored = 2 };
+
+// The free-space outline of a result that still has its planners (one valid component).
+std::optional<FreeSpaceOutline> live_outline(const AreaResult& r) {
+    if (r.planners.size() != 1 || !r.planners.front().valid()) return std::nullopt;
+    return FreeSpaceOutline{&r.planners.front().ring(), r.planners.front().is_simple()};
+}
+
 // The view holds the costs (its area and passages are the current graph's after an update).
-void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view) {
+void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, double radius) {
     put_costs(out, view);
     out.put_vector(r.sites);
     out.put_vector(r.site_planner);
-    out.put_bool(r.rebuild);
-    // Most outlines are the polygon itself (already counter-clockwise and clean).
-    const bool outline_is_polygon = r.rebuild && r.outline == r.polygon;
-    out.put_bool(outline_is_polygon);
-    if (!outline_is_polygon) out.put_vector(r.outline);
-    out.put_bool(r.outline_simple);
+    const RingSource source = radius > 0 ? RingSource::stored : r.rings.empty() ? RingSource::none : RingSource::polygon;
+    out.put(static_cast<std::uint8_t>(source));
+    if (source == RingSource::stored) {
+        out.put_count(r.rings.size());
+        for (const auto& ring : r.rings) out.put_vector(ring);
+    }
+    const auto outline =
+        r.rebuild ? (r.has_outline ? std::optional(FreeSpaceOutline{&r.outline, r.outline_simple}) : std::nullopt)
+                  : live_outline(r);
+    out.put_bool(outline.has_value());
+    if (!outline) return;
+    // Most outlines are the ring itself (already counter-clockwise and clean).
+    const bool outline_is_ring = !r.rings.empty() && *outline->ring == r.rings.front();
+    out.put_bool(outline_is_ring);
+    if (!outline_is_ring) out.put_vector(*outline->ring);
+    out.put_bool(outline->simple);
+}
+
+void get_rings(BinaryReader& in, const model::AreaGraph& graph, const AreaCosts& view, AreaResult& r) {
+    const auto source = in.get<std::uint8_t>("ring source");
+    if (source == static_cast<std::uint8_t>(RingSource::polygon)) {
+        // The polygon a dropped planner is rebuilt from is the area's (AreaResult::drop_planner).
+        r.rings.assign(1, graph.area(view.area).polygon);
+    } else if (source == static_cast<std::uint8_t>(RingSource::stored)) {
+        r.rings.resize(in.get_count("free-space components", 4));
+        for (auto& ring : r.rings) {
+            ring = in.get_vector<LocalPoint>("free-space component");
+            in.check_points(ring, "free-space component");
+        }
+    } else if (source != static_cast<std::uint8_t>(RingSource::none)) {
+        in.fail("unknown ring source");
+    }
+    r.rebuild = true;
+    r.has_outline = in.get_bool("outline");
+    if (!r.has_outline) return;
+    const bool outline_is_ring = in.get_bool("outline is the ring");
+    if (outline_is_ring && r.rings.empty()) in.fail("an outline without a ring");
+    r.outline = outline_is_ring ? r.rings.front() : in.get_vector<LocalPoint>("free-space outline");
+    r.outline_simple = in.get_bool("outline simple");
+    in.check_points(r.outline, "free-space outline");
 }
 
 std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::AreaGraph& graph, AreaCosts& view) {
@@ -83,33 +129,23 @@ std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::Area
     view = get_costs(in, graph);
     r->sites = in.get_vector<Site>("sites");
     r->site_planner = in.get_vector<int>("site planners");
-    r->rebuild = in.get_bool("rebuild");
-    // The polygon a dropped planner is rebuilt from is the area's (AreaResult::drop_planner).
-    if (r->rebuild) r->polygon = graph.area(view.area).polygon;
-    const bool outline_is_polygon = in.get_bool("outline is the polygon");
-    if (outline_is_polygon && !r->rebuild) in.fail("an outline without a polygon");
-    r->outline = outline_is_polygon ? r->polygon : in.get_vector<LocalPoint>("free-space outline");
-    r->outline_simple = in.get_bool("outline simple");
+    get_rings(in, graph, view, *r);
     const std::size_t n = view.size();
     if (r->sites.size() != n || r->site_planner.size() != n) in.fail("per-passage tables of the wrong size");
-    // Without a radius there is one planner (rebuilt from the polygon) or none.
     for (const int k : r->site_planner)
         if (k < -1 || k >= static_cast<int>(r->planner_count())) in.fail("site planner out of range");
     check_sites(in, r->sites);
-    in.check_points(r->outline, "free-space outline");
     return r;
 }
 
 }  // namespace
 
 void TraversalCosts::save(BinaryWriter& out) const {
-    if (impl_->options.radius != 0.0)
-        throw ArchiveError("costs with a robot radius cannot be stored (only a point robot's can)");
     out.put(impl_->options.radius);
     out.put(impl_->options.snap_distance);
     out.put_size(impl_->options.store_paths_max_passages);
     out.put_count(impl_->areas.size());
-    for (std::size_t k = 0; k < impl_->results.size(); ++k) put_result(out, *impl_->results[k], impl_->areas[k]);
+    for (std::size_t k = 0; k < impl_->results.size(); ++k) put_result(out, *impl_->results[k], impl_->areas[k], impl_->options.radius);
     const CostStats& s = impl_->stats;
     for (const std::size_t n : {s.areas, s.areas_with_pairs, s.pairs, s.unreachable_pairs, s.recomputed, s.reused})
         out.put_size(n);
@@ -122,7 +158,7 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     next.options.radius = in.get<double>("radius");
     next.options.snap_distance = in.get<double>("snap distance");
     next.options.store_paths_max_passages = in.get<std::uint64_t>("stored paths");
-    if (next.options.radius != 0.0) in.fail("costs with a radius");
+    if (!(next.options.radius >= 0.0 && next.options.radius < 1e6)) in.fail("radius out of range");
     const std::size_t count = in.get_count("cost tables");
     next.areas.reserve(count);
     next.results.reserve(count);

@@ -42,29 +42,38 @@ struct AreaResult {
     /// Filled while the area is computed, then moved into its view (TraversalCosts::areas,
     /// the one copy): empty afterwards.
     AreaCosts costs;
-    /// With a radius: the components of the area's free space. Without one the planner
-    /// is the area's polygon, and once the pairs are solved it is dropped (the visibility
-    /// graphs of every area are most of the costs' memory on a big map): `planner()`
-    /// builds it again from `polygon`, once, when a query needs it.
+    /// The area's free space: its polygon, or with a radius the components of the area
+    /// shrunk by it. The visibility graphs of every area are most of the costs' memory on
+    /// a big map, so a point robot's planner is dropped once the pairs are solved, and a
+    /// loaded result (TraversalCosts::load) never has them: `planner(k)` builds them
+    /// again from `rings`, once, when a query needs them.
     std::vector<PolygonShortestPaths> planners;
+    /// What the planners are built from: the polygon as given, or the free space's
+    /// components (with a radius, kept beside the planners for the prepared file).
+    std::vector<std::vector<LocalPoint>> rings;
     std::vector<Site> sites;              // per passage
     std::vector<int> site_planner;        // per passage: index into planners, -1 unusable
-    bool rebuild = false;
-    std::vector<LocalPoint> polygon;      // rebuild: the area's polygon as given
-    std::vector<LocalPoint> outline;      // rebuild: the planner's cleaned ring
+    bool rebuild = false;                 // planners dropped: built from `rings` on demand
+    /// rebuild: the single planner's cleaned ring (free_space_outline), when it is valid.
+    bool has_outline = false;
+    std::vector<LocalPoint> outline;
     bool outline_simple = false;
     mutable std::once_flag rebuilt_once;
-    mutable std::optional<PolygonShortestPaths> rebuilt;
+    mutable std::vector<PolygonShortestPaths> rebuilt;
 
-    std::size_t planner_count() const noexcept { return rebuild ? 1 : planners.size(); }
+    std::size_t planner_count() const noexcept { return rebuild ? rings.size() : planners.size(); }
     const PolygonShortestPaths& planner(std::size_t k) const {
         if (!rebuild) return planners[k];
-        std::call_once(rebuilt_once, [this] { rebuilt.emplace(polygon); });
-        return *rebuilt;
+        std::call_once(rebuilt_once, [this] {
+            rebuilt.reserve(rings.size());
+            for (const auto& ring : rings) rebuilt.emplace_back(ring);
+        });
+        return rebuilt[k];
     }
     /// Keeps what the outline needs and drops the polygon's planner (radius 0 only).
     void drop_planner(const std::vector<LocalPoint>& area_polygon) {
-        polygon = area_polygon;
+        rings.assign(1, area_polygon);
+        has_outline = true;
         outline = planners.front().ring();
         outline_simple = planners.front().is_simple();
         planners.clear();

@@ -39,12 +39,12 @@ std::vector<TagRule> get_rules(BinaryReader& in) {
     return rules;
 }
 
-// What parse_profile allows (speeds > 0, times and factors finite), and a point robot.
+// What parse_profile allows (speeds > 0, times, factors and the radius finite).
 void check_profile(const BinaryReader& in, const Profile& p) {
     const auto speed = [](double v) { return v > 0.0 && v < 1e6; };
     const auto time = [](double v) { return v >= 0.0 && v < 1e12; };
     bool ok = speed(p.speed_mps) && (!p.stairs_speed_mps || speed(*p.stairs_speed_mps)) && time(p.elevator_wait_s) &&
-              speed(p.elevator_speed_mps) && p.radius_m == 0.0 && p.max_step_m >= 0.0;
+              speed(p.elevator_speed_mps) && p.radius_m >= 0.0 && p.radius_m < 1e6 && p.max_step_m >= 0.0;
     for (const auto* rules : {&p.forbidden, &p.penalties_s})
         for (const auto& r : *rules) ok = ok && time(r.value);
     for (const auto& r : p.factors) ok = ok && r.value > 0.0 && r.value < 1e12;
@@ -213,6 +213,9 @@ void PlannerCore::save(BinaryWriter& out) const {
 
 void PlannerCore::load_search(PreparedSections& in) {
     costs.load(in.costs, *graph);
+    // As build() computes them for this profile: an update() recomputes with these options.
+    if (costs.options().radius != model->radius_m() || costs.options().store_paths_max_passages != stored_paths())
+        in.costs.fail("cost tables computed for another robot radius than the profile's");
     passages.prepare(*graph, costs, *model);
     passages.load(in.passages);
     landmarks.load(in.landmarks, passages);
@@ -238,9 +241,6 @@ void Planner::save_prepared(const std::string& path, const std::string& source_m
     const auto* profile_model = dynamic_cast<const ProfileCostModel*>(impl_->model.get());
     if (!profile_model)
         throw PreparedError(Kind::unsupported, "only a planner on a profile's cost model can be prepared");
-    if (profile_model->radius_m() != 0.0)
-        throw PreparedError(Kind::unsupported, "profile '" + profile_model->profile().name +
-                                                   "' has a robot radius; prepared files hold point robots only");
     PreparedInfo info;
     info.osmag_version = osmag::version;
     info.source_path = std::filesystem::absolute(source_map).lexically_normal().string();

@@ -97,12 +97,28 @@ TEST_CASE("osmag prepare: refusals", "[planning][prepared][cli]") {
         CHECK(run_cli({"prepare", p.map, "-o", p.file, "-O", "--flat"}).exit_code == 0);
         CHECK(osmag::test::read_text(p.file) != before);
     }
-    SECTION("a prepared file as prepare's input, a robot radius") {
-        CHECK(run_cli({"prepare", p.file, "-o", p.dir + "/again.osmagp"}).exit_code == 2);
-        osmag::test::write_text(p.dir + "/round.json", R"({"extends": "wheeled", "radius_m": 0.3})");
-        const auto r = run_cli({"prepare", p.map, "-o", p.dir + "/round.osmagp", "--profile", p.dir + "/round.json"});
+    SECTION("a prepared file as prepare's input") {
+        const auto r = run_cli({"prepare", p.file, "-o", p.dir + "/again.osmagp"});
         CHECK(r.exit_code == 2);
-        CHECK(r.err.find("has a robot radius; prepared files hold point robots only") != std::string::npos);
-        CHECK_FALSE(std::filesystem::exists(p.dir + "/round.osmagp"));
+        CHECK_FALSE(std::filesystem::exists(p.dir + "/again.osmagp"));
+    }
+    SECTION("a robot radius: the file plans as the map does") {
+        osmag::test::write_text(p.dir + "/round.json", R"({"extends": "wheeled", "radius_m": 0.3})");
+        const std::string round = p.dir + "/round.osmagp", profile = p.dir + "/round.json";
+        REQUIRE(run_cli({"prepare", p.map, "-o", round, "--profile", profile}).exit_code == 0);
+        const std::vector<std::string> route = {"--from", "2,2,1", "--to", "58,10,2", "--json"};
+        auto from_map = std::vector<std::string>{"plan", p.map, "--profile", profile};
+        auto from_file = std::vector<std::string>{"plan", round};
+        from_map.insert(from_map.end(), route.begin(), route.end());
+        from_file.insert(from_file.end(), route.begin(), route.end());
+        const auto a = run_cli(from_map), b = run_cli(from_file);
+        CHECK(a.exit_code == 0);
+        CHECK(b.exit_code == a.exit_code);
+        CHECK(b.out == a.out);
+        CHECK(nlohmann::json::parse(b.out)["found"] == true);
+        // The point robot's profile is not this file's.
+        const auto other = run_cli({"plan", round, "--profile", "wheeled", "--from", "2,2,1", "--to", "58,10,2"});
+        CHECK(other.exit_code == 2);
+        CHECK(other.err.find("was prepared for profile") != std::string::npos);
     }
 }

@@ -4,6 +4,7 @@
 // are refused with their kind; flipped bytes behind the checksum never crash the reader.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 
@@ -188,9 +189,9 @@ TEST_CASE("prepared planner: refusals name their kind", "[planning][prepared]") 
     }
     SECTION("another format version") {
         std::string other = bytes;
-        other[8] = 2;
-        write_bytes(dir + "/v2.osmagp", other);
-        CHECK(refusal(dir + "/v2.osmagp") == PreparedError::Kind::version);
+        other[8] = static_cast<char>(planning::prepared_format_version + 1);
+        write_bytes(dir + "/next.osmagp", other);
+        CHECK(refusal(dir + "/next.osmagp") == PreparedError::Kind::version);
     }
     SECTION("the map changed since") {
         planning::LoadPreparedOptions options;
@@ -238,19 +239,95 @@ TEST_CASE("prepared planner: refusals name their kind", "[planning][prepared]") 
     }
 }
 
-TEST_CASE("prepared planner: a robot radius or another cost model is not prepared", "[planning][prepared]") {
-    const std::string path = generated_map({1, 1, 2}, "tiny.osm");
+TEST_CASE("prepared planner: a robot with a radius loads back query for query", "[planning][prepared][real]") {
+    REAL_MAP_OR_SKIP(path, "ShanghaiTech_merge_2.osm");
     const auto map = model::Map::load(path);
     auto profile = *planning::builtin_profile("wheeled");
-    profile.radius_m = 0.3;
-    const planning::Planner planner(map->graph, planning::make_cost_model(profile));
+    profile.name = "wheeled-0.5";
+    profile.radius_m = 0.5;
+    const planning::Planner built(map->graph, planning::make_cost_model(profile));
+    // The real map with this radius: areas split into free-space components, passages
+    // closed for the robot (the figures of test_costs_real.cpp's radius run).
+    std::size_t components = 0, blocked = 0;
+    for (const auto& c : built.costs().areas())
+        for (const auto& status : c.passage_status)
+            blocked += status == costs::reason::passage_blocked || status == costs::reason::passage_too_narrow;
+    // Split: no single free space, yet passages in use (in two or more components).
+    for (const auto& c : built.costs().areas())
+        components += built.costs().free_space(c.area) == nullptr &&
+                      std::count(c.passage_status.begin(), c.passage_status.end(), "") > 0;
+    CHECK(blocked == 138);
+    CHECK(components == 3);
+    const std::string file = test::temp_dir() + "/radius.osmagp";
+    built.save_prepared(file, path, {});
+    planning::LoadPreparedOptions options;
+    options.profile = profile;
+    const auto loaded = planning::Planner::load_prepared(file, options);
+    CHECK(loaded.info.profile.radius_m == 0.5);
+    check_same_planner(built, *loaded.planner, 100);
+    // Paths from a point inside an area (attachment) use the rebuilt free space.
+    for (const auto& c : built.costs().areas()) {
+        CHECK((built.costs().free_space(c.area) == nullptr) == (loaded.planner->costs().free_space(c.area) == nullptr));
+        const auto a = built.costs().free_space_outline(c.area), b = loaded.planner->costs().free_space_outline(c.area);
+        REQUIRE(a.has_value() == b.has_value());
+        if (a) CHECK(*a->ring == *b->ring);
+        if (a) CHECK(a->simple == b->simple);
+    }
+    // From a point in a split area, the paths go through the component that holds it.
+    std::size_t from_split = 0;
+    for (const auto& c : built.costs().areas()) {
+        if (built.costs().free_space(c.area) != nullptr) continue;
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            if (!c.passage_status[i].empty()) continue;
+            const auto a = built.costs().from_point(c.area, c.crossing_points[i]);
+            const auto b = loaded.planner->costs().from_point(c.area, c.crossing_points[i]);
+            REQUIRE(a.size() == b.size());
+            for (std::size_t j = 0; j < a.size(); ++j) {
+                REQUIRE(a[j].has_value() == b[j].has_value());
+                if (a[j]) CHECK(a[j]->points == b[j]->points);
+                from_split += a[j].has_value();
+            }
+        }
+    }
+    CHECK(from_split == 269);
+    // The point robot's file is another: its profile is refused for this one.
+    options.profile = *planning::builtin_profile("wheeled");
+    CHECK(refusal(file, options) == PreparedError::Kind::mismatch);
+    // Saving the loaded planner gives the same bytes; an update recomputes nothing.
+    const std::string again = test::temp_dir() + "/radius-again.osmagp";
+    loaded.planner->save_prepared(again, path, {});
+    CHECK(file_bytes(again) == file_bytes(file));
+    const auto same = model::Map::load(path);
+    CHECK(loaded.planner->update(same->graph) == 0);
+    check_same_planner(built, *loaded.planner, 10);
+}
+
+namespace {
+
+// A cost model of the caller's own: not a profile, so there is nothing to record it by.
+class FlatCost : public planning::CostModel {
+public:
+    bool area_allowed(const model::AreaGraph&, planning::AreaIndex) const override { return true; }
+    std::optional<double> passage_cost(const model::AreaGraph&, planning::PassageIndex) const override { return 0.0; }
+    std::optional<double> segment_cost(const model::AreaGraph&, planning::AreaIndex,
+                                       const planning::TravelSegment& s) const override {
+        return s.horizontal_m;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("prepared planner: a cost model of one's own is not prepared", "[planning][prepared]") {
+    const std::string path = generated_map({1, 1, 2}, "tiny.osm");
+    const auto map = model::Map::load(path);
+    const planning::Planner planner(map->graph, std::make_shared<FlatCost>());
     const std::string dir = test::temp_dir();
     try {
-        planner.save_prepared(dir + "/radius.osmagp", path, {});
-        FAIL("saved a radius planner");
+        planner.save_prepared(dir + "/own.osmagp", path, {});
+        FAIL("saved a planner on its own cost model");
     } catch (const PreparedError& e) {
         CHECK(e.kind() == PreparedError::Kind::unsupported);
-        CHECK(std::string(e.what()).find("radius") != std::string::npos);
+        CHECK(std::string(e.what()) == "only a planner on a profile's cost model can be prepared");
     }
     CHECK(test::entries(dir).empty());  // nothing written
 }

@@ -1,6 +1,7 @@
 // libFuzzer harness: the prepared planner file's reader. Each input patches a valid
-// prepared file (of a generated 1 × 2 × 2 grid: stairs, hierarchy, cells) — a cut length,
-// then (offset, byte) pairs — and loads it, mostly without the payload checksum, so that
+// prepared file (of a generated 1 × 2 × 2 grid: stairs, hierarchy, cells; for a point
+// robot or, with bit 1 of the first byte, a robot of radius 0.3 m, whose free-space rings
+// are stored) — a cut length, then (offset, byte) pairs — and loads it, mostly without the payload checksum, so that
 // the structure checks behind it are what is fuzzed. Only PreparedError may leave the
 // reader; a planner that loads answers a route, a table and its route graph.
 #include <cstddef>
@@ -23,23 +24,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The valid file every input starts from, prepared once.
-const std::string& prepared_bytes() {
-    static const std::string bytes = [] {
-        const fs::path dir = fs::temp_directory_path() / ("osmag-fuzz-prepared-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-        const std::string map_path = (dir / "grid.osm").string(), path = (dir / "grid.osmagp").string();
-        osmag::io::write_file(osmag::mapgen::generate_map({1, 2, 2}).document, map_path, {true});
-        const auto map = osmag::model::Map::load(map_path);
-        const osmag::planning::Planner planner(
-            map->graph, osmag::planning::make_cost_model(*osmag::planning::builtin_profile("pedestrian")));
-        planner.save_prepared(path, map_path, {}, true);
-        std::ifstream in(path, std::ios::binary);
-        std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-        fs::remove_all(dir);
-        return data;
-    }();
-    return bytes;
+/// A valid file every input starts from, prepared once.
+std::string prepare_grid(double radius) {
+    const fs::path dir = fs::temp_directory_path() / ("osmag-fuzz-prepared-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string map_path = (dir / "grid.osm").string(), path = (dir / "grid.osmagp").string();
+    osmag::io::write_file(osmag::mapgen::generate_map({1, 2, 2}).document, map_path, {true});
+    const auto map = osmag::model::Map::load(map_path);
+    auto profile = *osmag::planning::builtin_profile(radius > 0 ? "wheeled" : "pedestrian");
+    profile.radius_m = radius;
+    const osmag::planning::Planner planner(map->graph, osmag::planning::make_cost_model(profile));
+    planner.save_prepared(path, map_path, {}, true);
+    std::ifstream in(path, std::ios::binary);
+    std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    fs::remove_all(dir);
+    return data;
+}
+
+const std::string& prepared_bytes(bool radius) {
+    static const std::string point = prepare_grid(0.0), round = prepare_grid(0.3);
+    return radius ? round : point;
 }
 
 // A point inside leaf `k` (modulo the leaves): its first vertex pulled towards the third.
@@ -55,9 +59,10 @@ osmag::planning::PlacePoint place(const osmag::model::AreaGraph& graph, std::siz
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace osmag;
-    std::string bytes = prepared_bytes();
     if (size < 4) return 0;
-    // Byte 0: bit 0 verifies the checksum; bytes 1-3: where to cut (0xffffff: nowhere).
+    // Byte 0: bit 0 verifies the checksum, bit 1 takes the radius file; bytes 1-3: where
+    // to cut (0xffffff: nowhere).
+    std::string bytes = prepared_bytes(data[0] & 2);
     const bool verify = data[0] & 1;
     const std::size_t cut = data[1] | (data[2] << 8) | (std::size_t(data[3]) << 16);
     for (std::size_t k = 4; k + 3 <= size; k += 3) {
@@ -72,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto& graph = loaded.map->graph;
         OSMAG_FUZZ_CHECK(loaded.planner != nullptr);
         if (graph.leaves().empty()) return 0;
-        const auto from = place(graph, data[0] >> 1), to = place(graph, size);
+        const auto from = place(graph, data[0] >> 2), to = place(graph, size);
         const auto route = loaded.planner->plan(from, to);
         if (route.found) OSMAG_FUZZ_CHECK(route.cost >= 0 && !route.path.empty());
         const auto table = loaded.planner->table({from, to}, {to});

@@ -19,7 +19,7 @@
 namespace osmag::planning {
 
 /// The layout version this osmag writes and reads; any other is refused.
-inline constexpr std::uint32_t prepared_format_version = 1;
+inline constexpr std::uint32_t prepared_format_version = 2;  // 2: robots with a radius
 
 /// A file that cannot serve as this planner, and why.
 class PreparedError : public std::runtime_error {
@@ -32,7 +32,7 @@ public:
         corrupt,       ///< checksum or structure wrong
         stale,         ///< the source map changed since it was prepared
         mismatch,      ///< prepared for another profile or other options
-        unsupported,   ///< this planner cannot be prepared (another cost model, a radius)
+        unsupported,   ///< this planner cannot be prepared (a cost model not a profile's)
     };
     PreparedError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
     Kind kind() const noexcept { return kind_; }
