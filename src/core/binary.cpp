@@ -1,10 +1,26 @@
 #include "osmag/core/binary.hpp"
 
+#include <sys/mman.h>
+
+#include <cstdint>
 #include <fstream>
 
 #include <xxhash.h>
 
 namespace osmag {
+
+void advise_huge_pages(const void* data, std::size_t bytes) noexcept {
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
+    if (!data || bytes < 2 * huge) return;
+    const auto begin = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + bytes) & ~(huge - 1);
+    // Advice only: where the kernel has no huge pages, or THP is off, nothing changes.
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+    (void)data, (void)bytes;
+#endif
+}
 
 std::uint64_t checksum64(const void* data, std::size_t size) noexcept { return XXH3_64bits(data, size); }
 

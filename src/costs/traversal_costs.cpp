@@ -167,7 +167,6 @@ public:
         }
         for (std::size_t k = 0; k < result_->planners.size(); ++k) solve_pairs(k);
         if (store_paths_) c_.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths_));
-        c_.crossing_sites = result_->sites;
         explain_missing_pairs();
         if (options_.radius == 0 && result_->planners.size() == 1) result_->drop_planner(area_.polygon);
         return result_;
@@ -184,7 +183,7 @@ private:
         store_paths_ = n_ <= options_.store_paths_max_passages;
         if (store_paths_) paths_.assign(n_ * n_, {});
         c_.reasons.assign(n_ * n_, 0);
-        result_->sites.resize(n_);
+        c_.crossing_sites.resize(n_);
         result_->site_planner.assign(n_, -1);
     }
 
@@ -226,7 +225,7 @@ private:
             return;
         }
         Site site = crossing_site(passage.points);
-        result_->sites[i] = site;
+        c_.crossing_sites[i] = site;
         c_.crossing_points[i] = site.approximate();
         if (!polygon_.valid()) {
             c_.passage_status[i] = reason::degenerate_area;
@@ -261,10 +260,10 @@ private:
         const auto& ring = polygon_.ring();
         const auto nearest = nearest_on_ring(ring, c_.crossing_points[i]);
         const double distance = nearest.distance;
-        if (distance > options_.snap_distance) return result_->sites[i];
+        if (distance > options_.snap_distance) return c_.crossing_sites[i];
         // a + t (b − a) is exactly on the edge for t in [0, 1].
         const Site site = Site::on_segment(ring[nearest.edge], ring[(nearest.edge + 1) % ring.size()], nearest.t);
-        result_->sites[i] = site;
+        c_.crossing_sites[i] = site;
         c_.crossing_points[i] = site.approximate();
         add_problem("costs.crossing_point_snapped", Severity::info,
                     "the crossing point of passage " + passage_ref + " was " + format_metres(distance) +
@@ -303,7 +302,7 @@ private:
         for (std::size_t k = 0; k < result_->planners.size(); ++k) {
             if (result_->planners[k].locate(at) != PointLocation::outside) {
                 result_->site_planner[i] = static_cast<int>(k);
-                result_->sites[i] = at;
+                c_.crossing_sites[i] = at;
                 return;
             }
         }
@@ -322,7 +321,7 @@ private:
         for (std::size_t i = 0; i < n_; ++i) {
             if (result_->site_planner[i] == static_cast<int>(k)) {
                 members.push_back(i);
-                sites.push_back(result_->sites[i]);
+                sites.push_back(c_.crossing_sites[i]);
             }
         }
         if (members.empty()) return;
@@ -491,7 +490,8 @@ const AreaCosts& TraversalCosts::of(AreaIndex area) const {
 
 std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(AreaIndex area, LocalPoint point) const {
     const AreaResult& result = impl_->result_of(area);
-    const std::size_t n = result.sites.size();
+    const std::vector<Site>& sites = of(area).crossing_sites;
+    const std::size_t n = sites.size();
     std::vector<std::optional<geometry::PolygonPath>> paths(n);
     const Site from = Site::point(point);
     for (std::size_t k = 0; k < result.planner_count(); ++k) {
@@ -502,7 +502,7 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
         for (std::size_t i = 0; i < n; ++i) {
             if (result.site_planner[i] == static_cast<int>(k)) {
                 members.push_back(i);
-                targets.push_back(result.sites[i]);
+                targets.push_back(sites[i]);
             }
         }
         auto found_paths = result.planner(k).shortest_paths(from, targets);
@@ -533,7 +533,7 @@ std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std:
     if (c.paths) return (*c.paths)[i * n + j];
     if (std::isinf(c.matrix[i * n + j])) return {};
     const int k = result.site_planner[i];
-    const auto found = result.planner(static_cast<std::size_t>(k)).shortest_path(result.sites[i], result.sites[j]);
+    const auto found = result.planner(static_cast<std::size_t>(k)).shortest_path(c.crossing_sites[i], c.crossing_sites[j]);
     return found ? found->points : std::vector<LocalPoint>{};
 }
 
@@ -554,7 +554,7 @@ const geometry::PolygonShortestPaths* TraversalCosts::free_space(AreaIndex area)
 std::optional<FreeSpaceOutline> TraversalCosts::free_space_outline(AreaIndex area) const {
     const AreaResult& result = impl_->result_of(area);
     if (result.rebuild)
-        return result.has_outline ? std::optional(FreeSpaceOutline{&result.outline, result.outline_simple})
+        return result.has_outline ? std::optional(FreeSpaceOutline{&result.outline_ring(), result.outline_simple})
                                   : std::nullopt;
     if (result.planners.size() != 1 || !result.planners.front().valid()) return std::nullopt;
     return FreeSpaceOutline{&result.planners.front().ring(), result.planners.front().is_simple()};

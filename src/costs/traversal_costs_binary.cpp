@@ -57,6 +57,7 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
     for (const double m : c.matrix) in.check_cost(m, "cost matrix");
     in.check_points(c.crossing_points, "crossing points");
     check_sites(in, c.crossing_sites);
+    check_sites(in, c.crossing_sites);
     c.problems = in.get_diagnostics("cost problems");
     if (in.get_bool("stored paths")) {
         std::vector<std::vector<LocalPoint>> paths(in.get_count("stored paths", 4));
@@ -80,7 +81,6 @@ std::optional<FreeSpaceOutline> live_outline(const AreaResult& r) {
 // The view holds the costs (its area and passages are the current graph's after an update).
 void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, double radius) {
     put_costs(out, view);
-    out.put_vector(r.sites);
     out.put_vector(r.site_planner);
     const RingSource source = radius > 0 ? RingSource::stored : r.rings.empty() ? RingSource::none : RingSource::polygon;
     out.put(static_cast<std::uint8_t>(source));
@@ -89,7 +89,7 @@ void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, d
         for (const auto& ring : r.rings) out.put_vector(ring);
     }
     const auto outline =
-        r.rebuild ? (r.has_outline ? std::optional(FreeSpaceOutline{&r.outline, r.outline_simple}) : std::nullopt)
+        r.rebuild ? (r.has_outline ? std::optional(FreeSpaceOutline{&r.outline_ring(), r.outline_simple}) : std::nullopt)
                   : live_outline(r);
     out.put_bool(outline.has_value());
     if (!outline) return;
@@ -119,22 +119,22 @@ void get_rings(BinaryReader& in, const model::AreaGraph& graph, const AreaCosts&
     if (!r.has_outline) return;
     const bool outline_is_ring = in.get_bool("outline is the ring");
     if (outline_is_ring && r.rings.empty()) in.fail("an outline without a ring");
-    r.outline = outline_is_ring ? r.rings.front() : in.get_vector<LocalPoint>("free-space outline");
+    if (!outline_is_ring) {
+        r.outline = in.get_vector<LocalPoint>("free-space outline");
+        if (r.outline.empty()) in.fail("an empty free-space outline");
+        in.check_points(r.outline, "free-space outline");
+    }
     r.outline_simple = in.get_bool("outline simple");
-    in.check_points(r.outline, "free-space outline");
 }
 
 std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::AreaGraph& graph, AreaCosts& view) {
     auto r = std::make_shared<AreaResult>();
     view = get_costs(in, graph);
-    r->sites = in.get_vector<Site>("sites");
     r->site_planner = in.get_vector<int>("site planners");
     get_rings(in, graph, view, *r);
-    const std::size_t n = view.size();
-    if (r->sites.size() != n || r->site_planner.size() != n) in.fail("per-passage tables of the wrong size");
+    if (r->site_planner.size() != view.size()) in.fail("site planners: wrong size");
     for (const int k : r->site_planner)
         if (k < -1 || k >= static_cast<int>(r->planner_count())) in.fail("site planner out of range");
-    check_sites(in, r->sites);
     return r;
 }
 
@@ -160,7 +160,7 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     next.options.store_paths_max_passages = in.get<std::uint64_t>("stored paths");
     if (!(next.options.radius >= 0.0 && next.options.radius < 1e6)) in.fail("radius out of range");
     const std::size_t count = in.get_count("cost tables");
-    next.areas.reserve(count);
+    reserve_huge(next.areas, count);
     next.results.reserve(count);
     next.by_area.reserve(count);
     for (std::size_t k = 0; k < count; ++k) {

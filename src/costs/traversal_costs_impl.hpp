@@ -51,10 +51,12 @@ struct AreaResult {
     /// What the planners are built from: the polygon as given, or the free space's
     /// components (with a radius, kept beside the planners for the prepared file).
     std::vector<std::vector<LocalPoint>> rings;
-    std::vector<Site> sites;              // per passage
-    std::vector<int> site_planner;        // per passage: index into planners, -1 unusable
+    /// Per passage: the planner its crossing site (the view's `crossing_sites`) lies in,
+    /// -1 when unusable.
+    std::vector<int> site_planner;
     bool rebuild = false;                 // planners dropped: built from `rings` on demand
-    /// rebuild: the single planner's cleaned ring (free_space_outline), when it is valid.
+    /// rebuild: the single planner's cleaned ring (free_space_outline), when it is valid;
+    /// `outline` is empty when it is `rings.front()` (most are: the polygon is clean).
     bool has_outline = false;
     std::vector<LocalPoint> outline;
     bool outline_simple = false;
@@ -70,11 +72,13 @@ struct AreaResult {
         });
         return rebuilt[k];
     }
+    /// Precondition: has_outline.
+    const std::vector<LocalPoint>& outline_ring() const noexcept { return outline.empty() ? rings.front() : outline; }
     /// Keeps what the outline needs and drops the polygon's planner (radius 0 only).
     void drop_planner(const std::vector<LocalPoint>& area_polygon) {
         rings.assign(1, area_polygon);
         has_outline = true;
-        outline = planners.front().ring();
+        if (planners.front().ring() != area_polygon) outline = planners.front().ring();
         outline_simple = planners.front().is_simple();
         planners.clear();
         rebuild = true;

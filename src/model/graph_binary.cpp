@@ -215,9 +215,9 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
     const std::size_t area_count = in.get_count("areas"), passage_count = in.get_count("passages");
     if (area_count >= no_index || passage_count >= no_index) in.fail("too many elements");
     const auto areas = static_cast<std::uint32_t>(area_count), passages = static_cast<std::uint32_t>(passage_count);
-    g.areas_.reserve(areas);
+    reserve_huge(g.areas_, areas);
     for (AreaIndex a = 0; a < areas; ++a) g.areas_.push_back(get_area(in, a, areas, passages, document.ways.size()));
-    g.passages_.reserve(passages);
+    reserve_huge(g.passages_, passages);
     for (PassageIndex p = 0; p < passages; ++p) g.passages_.push_back(get_passage(in, p, areas, document.ways.size()));
     g.roots_ = in.get_vector<AreaIndex>("roots");
     g.leaves_ = in.get_vector<AreaIndex>("leaves");

@@ -162,7 +162,9 @@ void put_document_section(BinaryWriter& out, const io::Document& document) {
 
 void read_document_header(BinaryReader& in, io::Document& document) {
     document.source_name = in.get_string("source name");
-    document.ways.resize(in.get_count("ways", 16));
+    const std::size_t ways = in.get_count("ways", 16);
+    reserve_huge(document.ways, ways);
+    document.ways.resize(ways);
 }
 
 void read_document_ways(BinaryReader& in, io::Document& document) {

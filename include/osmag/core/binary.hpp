@@ -20,6 +20,20 @@
 
 namespace osmag {
 
+/// Asks the kernel to back the 2 MiB-aligned pages inside [data, data + bytes) with huge
+/// pages (madvise MADV_HUGEPAGE) before they are first written. For blocks of 4 MiB or
+/// more, else nothing. First touches of 4 KiB pages dominate filling large tables on
+/// virtual machines; with THP in `madvise` mode only advised memory gets huge pages.
+void advise_huge_pages(const void* data, std::size_t bytes) noexcept;
+
+/// `values.reserve(n)`, the new block advised for huge pages (advise_huge_pages): for
+/// the large tables a loader fills.
+template <class T>
+void reserve_huge(std::vector<T>& values, std::size_t n) {
+    values.reserve(n);
+    advise_huge_pages(values.data(), n * sizeof(T));
+}
+
 /// A file that is not what its reader expects: truncated, corrupt, or from elsewhere.
 class ArchiveError : public std::runtime_error {
 public:
@@ -107,7 +121,9 @@ public:
     std::vector<T> get_vector(const char* what) {
         static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
         const std::size_t n = get_count(what, sizeof(T));
-        std::vector<T> values(n);
+        std::vector<T> values;
+        reserve_huge(values, n);
+        values.resize(n);
         if (n) std::memcpy(values.data(), data_ + offset_, n * sizeof(T));
         offset_ += n * sizeof(T);
         return values;
