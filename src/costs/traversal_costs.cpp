@@ -152,9 +152,9 @@ class AreaCostBuilder {
 public:
     AreaCostBuilder(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options)
         : graph_(graph), area_(area), options_(options), area_ref_(area.ref().str()),
-          result_(std::make_shared<AreaResult>()), c_(result_->costs), polygon_(area.polygon) {}
+          result_(std::make_shared<AreaResult>()), polygon_(area.polygon) {}
 
-    std::shared_ptr<AreaResult> build() {
+    ComputedArea build() {
         start();
         check_polygon();
         for (std::size_t i = 0; i < n_; ++i) place_crossing(i);
@@ -169,7 +169,7 @@ public:
         if (store_paths_) c_.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths_));
         explain_missing_pairs();
         if (options_.radius == 0 && result_->planners.size() == 1) result_->drop_planner(area_.polygon);
-        return result_;
+        return {std::move(result_), std::move(c_)};
     }
 
 private:
@@ -367,7 +367,7 @@ private:
     const CostOptions& options_;
     const std::string area_ref_;
     std::shared_ptr<AreaResult> result_;
-    AreaCosts& c_;
+    AreaCosts c_;
     PolygonShortestPaths polygon_;
     std::size_t n_ = 0;
     bool store_paths_ = false;
@@ -376,9 +376,8 @@ private:
 
 }  // namespace
 
-std::shared_ptr<AreaResult> TraversalCosts::Impl::compute_area(const model::AreaGraph& graph,
-                                                                     const model::Area& area,
-                                                                     const CostOptions& options) {
+ComputedArea TraversalCosts::Impl::compute_area(const model::AreaGraph& graph, const model::Area& area,
+                                               const CostOptions& options) {
     return AreaCostBuilder(graph, area, options).build();
 }
 
@@ -399,7 +398,7 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
         for (std::size_t k = 0; k < results.size(); ++k) old_view.emplace(results[k].get(), k);
     areas.clear();
     results.clear();
-    by_area.clear();
+    slot_of_area.assign(graph.areas().size(), no_slot);
     stats = {};
     // The areas' keys and cached results first, then the missing ones on the threads
     // (independent of each other), then the views in area order: the same result on any
@@ -428,8 +427,8 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
     parallel_for(missing.size(), new_options.threads, [&](std::size_t k) {
         Slot& slot = slots[missing[k]];
         auto computed = compute_area(graph, *slot.area, new_options);
-        slot.view = std::move(computed->costs);
-        slot.result = std::move(computed);
+        slot.view = std::move(computed.costs);
+        slot.result = std::move(computed.result);
     });
     stats.recomputed = missing.size();
     stats.reused = slots.size() - missing.size();
@@ -437,7 +436,7 @@ void TraversalCosts::Impl::run(const model::AreaGraph& graph, const CostOptions&
         const model::Area& area = *area_pointer;
         view.area = area.index;            // indices may differ in a new graph
         view.passages = unique_passages(area);
-        by_area[area.index] = areas.size();
+        slot_of_area[area.index] = static_cast<std::uint32_t>(areas.size());
         areas.push_back(std::move(view));
         results.push_back(result);
         next_cache.emplace(std::move(key), std::move(result));
@@ -478,8 +477,8 @@ const std::vector<AreaCosts>& TraversalCosts::areas() const noexcept { return im
 const CostStats& TraversalCosts::stats() const noexcept { return impl_->stats; }
 
 const AreaCosts* TraversalCosts::find(AreaIndex area) const noexcept {
-    const auto found = impl_->by_area.find(area);
-    return found == impl_->by_area.end() ? nullptr : &impl_->areas[found->second];
+    const std::uint32_t* k = impl_->slot(area);
+    return k ? &impl_->areas[*k] : nullptr;
 }
 
 const AreaCosts& TraversalCosts::of(AreaIndex area) const {
@@ -513,16 +512,14 @@ std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(Are
 }
 
 std::shared_ptr<const void> TraversalCosts::table_handle(AreaIndex area) const {
-    const auto found = impl_->by_area.find(area);
-    if (found == impl_->by_area.end()) return nullptr;
-    return impl_->results[found->second];
+    const std::uint32_t* k = impl_->slot(area);
+    return k ? impl_->results[*k] : nullptr;
 }
 
 const AreaResult& TraversalCosts::Impl::result_of(AreaIndex area) const {
-    const auto found = by_area.find(area);
-    if (found == by_area.end())
-        throw std::out_of_range("osmag::costs: area " + std::to_string(area) + " has no cost table");
-    return *results[found->second];
+    const std::uint32_t* k = slot(area);
+    if (!k) throw std::out_of_range("osmag::costs: area " + std::to_string(area) + " has no cost table");
+    return *results[*k];
 }
 
 std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std::size_t j) const {

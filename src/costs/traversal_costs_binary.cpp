@@ -162,13 +162,14 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     const std::size_t count = in.get_count("cost tables");
     reserve_huge(next.areas, count);
     next.results.reserve(count);
-    next.by_area.reserve(count);
+    next.slot_of_area.assign(graph.areas().size(), Impl::no_slot);
     for (std::size_t k = 0; k < count; ++k) {
         AreaCosts view;
         auto result = get_result(in, graph, view);
         const auto& a = graph.area(view.area);
-        if (!a.is_leaf() || !model::is_free_space(a.type) || !next.by_area.emplace(view.area, k).second)
+        if (!a.is_leaf() || !model::is_free_space(a.type) || next.slot(view.area))
             in.fail("cost table for an area that has none");
+        next.slot_of_area[view.area] = static_cast<std::uint32_t>(k);
         next.areas.push_back(std::move(view));
         next.results.push_back(std::move(result));
     }

@@ -37,11 +37,9 @@ struct KeyHash {
     }
 };
 
-/// One area's result, shared between successive compute/update calls.
+/// One area's result, shared between successive compute/update calls; its costs are held
+/// by its view (TraversalCosts::areas, the one copy).
 struct AreaResult {
-    /// Filled while the area is computed, then moved into its view (TraversalCosts::areas,
-    /// the one copy): empty afterwards.
-    AreaCosts costs;
     /// The area's free space: its polygon, or with a radius the components of the area
     /// shrunk by it. The visibility graphs of every area are most of the costs' memory on
     /// a big map, so a point robot's planner is dropped once the pairs are solved, and a
@@ -85,11 +83,22 @@ struct AreaResult {
     }
 };
 
+/// A computed area: its result and its costs, for the view.
+struct ComputedArea {
+    std::shared_ptr<AreaResult> result;
+    AreaCosts costs;
+};
+
 struct TraversalCosts::Impl {
     CostOptions options;
     std::vector<AreaCosts> areas;         // copies for the public view
     std::vector<std::shared_ptr<const AreaResult>> results;  // parallel to areas
-    std::unordered_map<AreaIndex, std::size_t> by_area;
+    /// Per area of the graph: the index of its table in `areas`, or no_slot.
+    std::vector<std::uint32_t> slot_of_area;
+    static constexpr std::uint32_t no_slot = ~std::uint32_t{0};
+    const std::uint32_t* slot(AreaIndex area) const noexcept {
+        return area < slot_of_area.size() && slot_of_area[area] != no_slot ? &slot_of_area[area] : nullptr;
+    }
     std::unordered_map<Key, std::shared_ptr<const AreaResult>, KeyHash> cache;
     CostStats stats;
     /// The graph loaded results were computed on (TraversalCosts::load), whose keys the
@@ -101,8 +110,8 @@ struct TraversalCosts::Impl {
     static Key key_of(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options);
     /// key_of and the options that change what is stored: the cache's key.
     static Key cache_key(const model::AreaGraph& graph, const model::Area& area, const CostOptions& options);
-    static std::shared_ptr<AreaResult> compute_area(const model::AreaGraph& graph, const model::Area& area,
-                                                          const CostOptions& options);
+    static ComputedArea compute_area(const model::AreaGraph& graph, const model::Area& area,
+                                     const CostOptions& options);
     void run(const model::AreaGraph& graph, const CostOptions& options, bool reuse);
     const AreaResult& result_of(AreaIndex area) const;
 };
