@@ -133,6 +133,18 @@ TEST_CASE("prepared planner: the real map loads back query for query", "[plannin
     CHECK(loaded.planner->diagnostics().count("plan.passage_dead_end") == 56);
     CHECK(loaded.planner->diagnostics().count("plan.passage_unusable") == 4);
     check_same_planner(built, *loaded.planner, 150);
+    // Every area's free-space outline (the ring the cells are cut from) comes back.
+    std::size_t outlines = 0;
+    for (const auto& c : built.costs().areas()) {
+        const auto a = built.costs().free_space_outline(c.area);
+        const auto b = loaded.planner->costs().free_space_outline(c.area);
+        REQUIRE(a.has_value() == b.has_value());
+        if (!a) continue;
+        ++outlines;
+        CHECK(*a->ring == *b->ring);
+        CHECK(a->simple == b->simple);
+    }
+    CHECK(outlines == built.costs().areas().size());
     // Names and references resolve as on the XML's graph; blocking works on the loaded one.
     const auto& first = map->graph.passages().front();
     CHECK(loaded.map->graph.resolve_element(first.ref().str()).passages == std::vector<model::PassageIndex>{0});

@@ -1,0 +1,95 @@
+// The binary archive's reader and writer (core/binary.hpp): values come back as written,
+// sections bound their readers, a short input is an ArchiveError; large tables are
+// advised for huge pages before they are first written.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "osmag/core/binary.hpp"
+#include "support/support.hpp"
+
+using osmag::ArchiveError;
+using osmag::BinaryReader;
+using osmag::BinaryWriter;
+
+namespace {
+
+// The VmFlags of the mapping of /proc/self/smaps that holds `address`, or "" when none does.
+std::string vm_flags_at(const void* address) {
+    std::ifstream smaps("/proc/self/smaps");
+    const auto at = reinterpret_cast<std::uintptr_t>(address);
+    bool inside = false;
+    for (std::string line; std::getline(smaps, line);) {
+        std::uintptr_t begin = 0, end = 0;
+        char dash = 0;
+        std::istringstream range(line);
+        if (range >> std::hex >> begin >> dash >> end && dash == '-') inside = begin <= at && at < end;
+        else if (inside && line.rfind("VmFlags:", 0) == 0) return line;
+    }
+    return "";
+}
+
+bool transparent_huge_pages_available() {
+    std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string text;
+    return std::getline(mode, text) && text.find("[never]") == std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("binary archive: what is written is read back", "[core][binary]") {
+    BinaryWriter out;
+    const std::size_t opened = out.begin_section("TEST");
+    out.put<std::uint32_t>(7);
+    out.put_vector(std::vector<double>{1.5, -2.0, 1e300});
+    out.put_string("osmAG:areaType");
+    out.put_bool(true);
+    out.end_section(opened);
+    const std::string& bytes = out.bytes();
+    CHECK(bytes.size() == 4 + 8 + 4 + (4 + 24) + (4 + 14) + 1);
+
+    BinaryReader file(bytes.data(), bytes.size(), "test");
+    BinaryReader in = file.section("TEST");
+    CHECK(in.get<std::uint32_t>("seven") == 7);
+    CHECK(in.get_vector<double>("values") == std::vector<double>{1.5, -2.0, 1e300});
+    CHECK(in.get_string("text") == "osmAG:areaType");
+    CHECK(in.get_bool("flag"));
+    in.expect_end();
+    file.expect_end();
+    // Cut one byte short: the last read fails with what it was reading.
+    BinaryReader cut(bytes.data() + 12, bytes.size() - 13, "cut");
+    cut.get<std::uint32_t>("seven");
+    cut.get_vector<double>("values");
+    cut.get_string("text");
+    CHECK_THROWS_WITH(cut.get_bool("flag"), Catch::Contains("flag"));
+    // A count larger than the bytes left is refused before anything is allocated.
+    BinaryReader counts(bytes.data() + 12, 4, "count");
+    CHECK_THROWS_AS(counts.get_vector<double>("values"), ArchiveError);
+}
+
+TEST_CASE("binary archive: large tables are read into huge-page advised memory", "[core][binary]") {
+    // 6 MiB of doubles: the block holds at least one whole 2 MiB page.
+    const std::vector<double> values(6u << 17, 0.25);
+    BinaryWriter out;
+    out.put_vector(values);
+    BinaryReader in(out.bytes().data(), out.bytes().size(), "big");
+    const auto read = in.get_vector<double>("values");
+    CHECK(read == values);
+    // Small blocks and null pointers are left alone.
+    osmag::advise_huge_pages(nullptr, 1u << 30);
+    std::vector<int> small;
+    osmag::reserve_huge(small, 100);
+    CHECK(small.capacity() >= 100);
+    CHECK(small.empty());
+    if (!transparent_huge_pages_available()) OSMAG_SKIP_TEST("transparent huge pages are off on this machine");
+    // The mapping that holds the table's first whole 2 MiB page is marked for huge pages.
+    const auto begin = reinterpret_cast<std::uintptr_t>(read.data());
+    const std::uintptr_t huge = std::uintptr_t{1} << 21, first = (begin + huge - 1) & ~(huge - 1);
+    const std::string flags = vm_flags_at(reinterpret_cast<const void*>(first));
+    INFO(flags);
+    CHECK(flags.find(" hg") != std::string::npos);
+}
