@@ -530,7 +530,8 @@ std::vector<LocalPoint> TraversalCosts::path(AreaIndex area, std::size_t i, std:
     if (c.paths) return (*c.paths)[i * n + j];
     if (std::isinf(c.matrix[i * n + j])) return {};
     const int k = result.site_planner[i];
-    const auto found = result.planner(static_cast<std::size_t>(k)).shortest_path(c.crossing_sites[i], c.crossing_sites[j]);
+    const auto& planner = result.planner(static_cast<std::size_t>(k));
+    const auto found = planner.shortest_path(c.crossing_sites[i], c.crossing_sites[j]);
     return found ? found->points : std::vector<LocalPoint>{};
 }
 

@@ -57,7 +57,6 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
     for (const double m : c.matrix) in.check_cost(m, "cost matrix");
     in.check_points(c.crossing_points, "crossing points");
     check_sites(in, c.crossing_sites);
-    check_sites(in, c.crossing_sites);
     c.problems = in.get_diagnostics("cost problems");
     if (in.get_bool("stored paths")) {
         std::vector<std::vector<LocalPoint>> paths(in.get_count("stored paths", 4));
@@ -82,15 +81,16 @@ std::optional<FreeSpaceOutline> live_outline(const AreaResult& r) {
 void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, double radius) {
     put_costs(out, view);
     out.put_vector(r.site_planner);
-    const RingSource source = radius > 0 ? RingSource::stored : r.rings.empty() ? RingSource::none : RingSource::polygon;
+    const RingSource source = radius > 0        ? RingSource::stored
+                              : r.rings.empty() ? RingSource::none
+                                                : RingSource::polygon;
     out.put(static_cast<std::uint8_t>(source));
     if (source == RingSource::stored) {
         out.put_count(r.rings.size());
         for (const auto& ring : r.rings) out.put_vector(ring);
     }
-    const auto outline =
-        r.rebuild ? (r.has_outline ? std::optional(FreeSpaceOutline{&r.outline_ring(), r.outline_simple}) : std::nullopt)
-                  : live_outline(r);
+    std::optional<FreeSpaceOutline> outline = live_outline(r);
+    if (r.rebuild && r.has_outline) outline = FreeSpaceOutline{&r.outline_ring(), r.outline_simple};
     out.put_bool(outline.has_value());
     if (!outline) return;
     // Most outlines are the ring itself (already counter-clockwise and clean).
@@ -145,7 +145,8 @@ void TraversalCosts::save(BinaryWriter& out) const {
     out.put(impl_->options.snap_distance);
     out.put_size(impl_->options.store_paths_max_passages);
     out.put_count(impl_->areas.size());
-    for (std::size_t k = 0; k < impl_->results.size(); ++k) put_result(out, *impl_->results[k], impl_->areas[k], impl_->options.radius);
+    for (std::size_t k = 0; k < impl_->results.size(); ++k)
+        put_result(out, *impl_->results[k], impl_->areas[k], impl_->options.radius);
     const CostStats& s = impl_->stats;
     for (const std::size_t n : {s.areas, s.areas_with_pairs, s.pairs, s.unreachable_pairs, s.recomputed, s.reused})
         out.put_size(n);

@@ -65,8 +65,10 @@ struct AreaResult {
     const PolygonShortestPaths& planner(std::size_t k) const {
         if (!rebuild) return planners[k];
         std::call_once(rebuilt_once, [this] {
-            rebuilt.reserve(rings.size());
-            for (const auto& ring : rings) rebuilt.emplace_back(ring);
+            std::vector<PolygonShortestPaths> built;  // assigned whole: a throw leaves none
+            built.reserve(rings.size());
+            for (const auto& ring : rings) built.emplace_back(ring);
+            rebuilt = std::move(built);
         });
         return rebuilt[k];
     }

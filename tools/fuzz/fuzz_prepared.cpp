@@ -1,8 +1,8 @@
 // libFuzzer harness: the prepared planner file's reader. Each input patches a valid
 // prepared file (of a generated 1 × 2 × 2 grid: stairs, hierarchy, cells; for a point
 // robot or, with bit 1 of the first byte, a robot of radius 0.3 m, whose free-space rings
-// are stored) — a cut length, then (offset, byte) pairs — and loads it, mostly without the payload checksum, so that
-// the structure checks behind it are what is fuzzed. Only PreparedError may leave the
+// are stored) — a cut length, then (offset, byte) pairs — and loads it, mostly without
+// the payload checksum, so that the structure checks behind it are what is fuzzed. Only PreparedError may leave the
 // reader; a planner that loads answers a route, a table and its route graph.
 #include <cstddef>
 #include <cstdint>
