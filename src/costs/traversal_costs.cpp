@@ -550,12 +550,7 @@ const geometry::PolygonShortestPaths* TraversalCosts::free_space(AreaIndex area)
 }
 
 std::optional<FreeSpaceOutline> TraversalCosts::free_space_outline(AreaIndex area) const {
-    const AreaResult& result = impl_->result_of(area);
-    if (result.rebuild)
-        return result.has_outline ? std::optional(FreeSpaceOutline{&result.outline_ring(), result.outline_simple})
-                                  : std::nullopt;
-    if (result.planners.size() != 1 || !result.planners.front().valid()) return std::nullopt;
-    return FreeSpaceOutline{&result.planners.front().ring(), result.planners.front().is_simple()};
+    return impl_->result_of(area).outline_of_free_space();
 }
 
 }  // namespace osmag::costs

@@ -71,12 +71,6 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
 // polygon (not stored again), a robot with a radius from the stored free-space components.
 enum class RingSource : std::uint8_t { none = 0, polygon = 1, stored = 2 };
 
-// The free-space outline of a result that still has its planners (one valid component).
-std::optional<FreeSpaceOutline> live_outline(const AreaResult& r) {
-    if (r.planners.size() != 1 || !r.planners.front().valid()) return std::nullopt;
-    return FreeSpaceOutline{&r.planners.front().ring(), r.planners.front().is_simple()};
-}
-
 // The view holds the costs (its area and passages are the current graph's after an update).
 void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, double radius) {
     put_costs(out, view);
@@ -89,8 +83,7 @@ void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, d
         out.put_count(r.rings.size());
         for (const auto& ring : r.rings) out.put_vector(ring);
     }
-    std::optional<FreeSpaceOutline> outline = live_outline(r);
-    if (r.rebuild && r.has_outline) outline = FreeSpaceOutline{&r.outline_ring(), r.outline_simple};
+    const auto outline = r.outline_of_free_space();
     out.put_bool(outline.has_value());
     if (!outline) return;
     // Most outlines are the ring itself (already counter-clockwise and clean).

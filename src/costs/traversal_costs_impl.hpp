@@ -72,8 +72,16 @@ struct AreaResult {
         });
         return rebuilt[k];
     }
-    /// Precondition: has_outline.
-    const std::vector<LocalPoint>& outline_ring() const noexcept { return outline.empty() ? rings.front() : outline; }
+    /// The single planner's cleaned ring and whether it is simple (free_space_outline),
+    /// or nullopt when there is not exactly one valid planner.
+    std::optional<FreeSpaceOutline> outline_of_free_space() const {
+        if (rebuild) {
+            if (!has_outline) return std::nullopt;
+            return FreeSpaceOutline{outline.empty() ? &rings.front() : &outline, outline_simple};
+        }
+        if (planners.size() != 1 || !planners.front().valid()) return std::nullopt;
+        return FreeSpaceOutline{&planners.front().ring(), planners.front().is_simple()};
+    }
     /// Keeps what the outline needs and drops the polygon's planner (radius 0 only).
     void drop_planner(const std::vector<LocalPoint>& area_polygon) {
         rings.assign(1, area_polygon);

@@ -23,8 +23,9 @@ public:
     /// robot is a point; none otherwise. Returns the number of leaves with cells.
     /// The same, taking the cells of an area from `previous` (the cells of the map before
     /// an edit: Planner::update) when its cost table is the one they were cut from
-    /// (TraversalCosts::update reused it); they are moved out of it. `reused` counts those. Areas are cut on
-    /// `threads` threads (0: every core); the cells do not depend on it.
+    /// (TraversalCosts::update reused it); they are moved out of it. `reused` counts
+    /// those. Areas are cut on `threads` threads (0: every core); the cells do not depend
+    /// on it.
     std::size_t build(const PassageGraph& passages, AreaCells* previous = nullptr, std::size_t* reused = nullptr,
                       unsigned threads = 1);
 

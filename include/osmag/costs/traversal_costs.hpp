@@ -186,9 +186,9 @@ public:
     /// the area has none. O(1).
     std::shared_ptr<const void> table_handle(AreaIndex area) const;
 
-    /// The tables as the prepared planner file holds them (planning/prepared.hpp).
-    /// Precondition: computed with radius 0 (a radius's free-space components are not
-    /// stored: throws ArchiveError). O(size).
+    /// The tables as the prepared planner file holds them (planning/prepared.hpp), with
+    /// what each area's free space is built from (its polygon, or with a radius the rings
+    /// of its shrunk components), not the shortest-path structures. O(size).
     void save(BinaryWriter& out) const;
     /// Reads what save() wrote for `graph` (the graph it was computed on, as loaded): every
     /// index and size is checked (ArchiveError). The next update() reuses the tables (it

@@ -284,7 +284,7 @@ public:
     /// Writes the precomputation to `path` (planning/prepared.hpp), atomically; an existing
     /// file is replaced only with `overwrite` (else io::WriteError). `source_map` is the
     /// file the graph was read from (its checksum goes in), `build` the options it was
-    /// built with. The cost model must be a ProfileCostModel of a point robot (radius 0):
+    /// built with. The cost model must be a ProfileCostModel (any radius):
     /// PreparedError::unsupported otherwise. Blocked elements are not saved. O(size).
     void save_prepared(const std::string& path, const std::string& source_map,
                        const model::BuildOptions& build, bool overwrite = false) const;
