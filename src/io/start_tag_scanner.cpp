@@ -34,7 +34,9 @@ bool has_quote_or_greater(const char* text, std::size_t size) noexcept {
 }  // namespace
 
 void StartTagScanner::locate(const xmlParserInput* input) noexcept {
+    // The last tag's text may lie in a buffer libxml2 has since reallocated.
     found_ = false;
+    text_ = {};
     if (!input || !input->cur || !input->base || input->cur >= input->end) return;
     const xmlChar* end = input->cur;
     if (*end != '>' && *end != '/') return;
@@ -47,6 +49,7 @@ void StartTagScanner::locate(const xmlParserInput* input) noexcept {
 }
 
 bool StartTagScanner::plain(const xmlChar* localname, const sax::Attributes& attributes) const noexcept {
+    if (!found_) return false;
     const char* p = text_.data();
     const char* const end = p + text_.size();
     const std::size_t name_length = std::strlen(sax::chars(localname));

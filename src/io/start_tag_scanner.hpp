@@ -22,6 +22,8 @@ public:
     /// Finds the start tag being reported in libxml2's buffer: at the start callback the
     /// input stands on its closing '>' or "/>", and the tag (which holds no '<') is still
     /// in the buffer, since libxml2 keeps what precedes its position when it shrinks.
+    /// Not found when the tag stops at a byte XML forbids (libxml2 reports the element,
+    /// then fails): what follows then sees no text, never an earlier tag's.
     void locate(const xmlParserInput* input) noexcept;
 
     bool found() const noexcept { return found_; }
@@ -33,7 +35,7 @@ public:
     /// in order with its value exactly as in the file (libxml2 passed a pointer into its
     /// buffer: plain ASCII without '&', '<' or '\'') and free of '"' and '>', then nothing
     /// before '>' or one space before "/>". Such a tag is what the writer writes of the
-    /// attributes; a false answer only means "render and compare".
+    /// attributes; a false answer only means "render and compare". False when !found().
     bool plain(const xmlChar* localname, const sax::Attributes& attributes) const noexcept;
 
     /// Keeps the start tag as written in `raw_tags` when it differs from what the writer

@@ -72,3 +72,31 @@ TEST_CASE("fuzz finding: a carriage return after </osm> is written as it was, no
     CHECK_THROWS_WITH(write_string(edited),
                       "cannot write the text after </osm> as XML: only white space may follow the root element");
 }
+
+TEST_CASE("fuzz finding: a start tag cut by a control byte after the first 64 KiB reads no freed buffer",
+          "[io][adversarial][fuzz]") {
+    // libxml2 reports <node id='-1' ... \x01 to the SAX handler before it fails, standing on
+    // the \x01: the scanner found no tag there but compared the previous tag's text, which
+    // lay in the buffer libxml2 reallocated for the second 64 KiB chunk (a use after free
+    // that ASan, in the hardening stage, reports).
+    const std::string head = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6' generator='JOSM'>\n";
+    const std::string filler = "  <node id='-9' lat='1' lon='2' />\n";
+    for (const std::string cut : {"<node id='-1' lat='1' lon='2' \x01/>", "<node \x01/>",
+                                  "<way id='-2'>\n<tag k='a' v='b' \x02/>"}) {
+        INFO(cut);
+        std::string xml = head;
+        while (xml.size() + filler.size() < 64 * 1024 - 100) xml += filler;
+        const long lines_before = std::count(xml.begin(), xml.end(), '\n');
+        xml.append(64 * 1024 + 100 - xml.size(), ' ');  // the cut tag lies in the second chunk
+        xml += cut + "\n</osm>\n";
+        const long cut_line = lines_before + 1 + std::count(cut.begin(), cut.end(), '\n');
+        const std::string element = cut.find("<tag") == std::string::npos ? "node" : "tag";
+        try {
+            read_string(xml, "cut.osm");
+            FAIL("read a start tag cut by a control byte");
+        } catch (const ReadError& error) {
+            CHECK(error.line() == cut_line);
+            CHECK(error.problem() == "malformed XML: Couldn't find end of Start Tag " + element);
+        }
+    }
+}
