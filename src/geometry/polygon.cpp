@@ -56,12 +56,19 @@ PointLocation locate_impl(const Ring& ring, const typename K::Point_2& p) {
 }
 
 // Proper crossing: the segments meet at exactly one point interior to both.
+// Decided as early as it can be: a shared endpoint or a collinear triple (a shared wall,
+// which makes CGAL fall back to exact arithmetic) ends the test.
 bool properly_cross(LocalPoint a, LocalPoint b, LocalPoint c, LocalPoint d) {
+    if (a == c || a == d || b == c || b == d) return false;
     const Point pa = to_point(a), pb = to_point(b), pc = to_point(c), pd = to_point(d);
-    const auto o1 = CGAL::orientation(pa, pb, pc), o2 = CGAL::orientation(pa, pb, pd);
-    const auto o3 = CGAL::orientation(pc, pd, pa), o4 = CGAL::orientation(pc, pd, pb);
-    return o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2 && o3 != CGAL::COLLINEAR &&
-           o4 != CGAL::COLLINEAR && o3 != o4;
+    const auto o1 = CGAL::orientation(pa, pb, pc);
+    if (o1 == CGAL::COLLINEAR) return false;
+    const auto o2 = CGAL::orientation(pa, pb, pd);
+    if (o2 == CGAL::COLLINEAR || o1 == o2) return false;
+    const auto o3 = CGAL::orientation(pc, pd, pa);
+    if (o3 == CGAL::COLLINEAR) return false;
+    const auto o4 = CGAL::orientation(pc, pd, pb);
+    return o4 != CGAL::COLLINEAR && o3 != o4;
 }
 
 // Compares points along the (non-degenerate) direction p→q: exact, because points on
@@ -73,6 +80,28 @@ struct AlongLine {
     double key(LocalPoint r) const { return use_x ? r.x : r.y; }
     bool operator()(LocalPoint r, LocalPoint s) const { return ascending ? key(r) < key(s) : key(r) > key(s); }
 };
+
+// The near edges of b that lie on the line through p and q and meet its box: the only ones
+// a piece of p→q can run along. Computed once per edge of a, not once per piece: an edge
+// along a long wall is cut into many pieces, and b may have many near edges.
+void find_collinear_edges(LocalPoint p, LocalPoint q, const Box& edge_box, const Ring& b,
+                          const std::vector<std::size_t>& near_edges, std::vector<std::size_t>& out) {
+    out.clear();
+    const std::size_t nb = b.size();
+    const Point pp = to_point(p), pq = to_point(q);
+    // On an axis-parallel line, collinear means an equal coordinate: no exact arithmetic,
+    // which CGAL needs whenever the answer is "collinear"; so does an equal point.
+    const auto on_line = [&](LocalPoint r) {
+        if (r == p || r == q) return true;  // a shared node, the usual case
+        if (p.y == q.y) return r.y == p.y;
+        if (p.x == q.x) return r.x == p.x;
+        return CGAL::collinear(pp, pq, to_point(r));
+    };
+    for (const std::size_t j : near_edges) {
+        const LocalPoint c = b[j], d = b[(j + 1) % nb];
+        if (segment_box(c, d).intersects(edge_box) && on_line(c) && on_line(d)) out.push_back(j);
+    }
+}
 
 struct PieceFlags {
     bool in_interior = false;
@@ -99,6 +128,7 @@ PieceFlags classify_pieces(const Ring& a, const Ring& b, const std::vector<Point
         PointLocation side;
     };
     thread_local std::vector<Cut> cuts;  // reused: relate() runs for many pairs
+    thread_local std::vector<std::size_t> collinear_edges;
     const auto flag = [&flags](PointLocation side) {
         (side == PointLocation::inside ? flags.in_interior : flags.in_exterior) = true;
     };
@@ -120,6 +150,7 @@ PieceFlags classify_pieces(const Ring& a, const Ring& b, const std::vector<Point
             }
         }
         cuts.push_back({q, sides[(i + 1) % na]});
+        bool collinear_found = false;  // collinear_edges is for this edge of a
         if (cuts.size() > 3) {
             const AlongLine along(p, q);
             std::sort(cuts.begin() + 1, cuts.end() - 1, [&](const Cut& l, const Cut& r) { return along(l.point, r.point); });
@@ -136,11 +167,17 @@ PieceFlags classify_pieces(const Ring& a, const Ring& b, const std::vector<Point
                 flag(t.side);
                 continue;
             }
+            if (!collinear_found) {
+                find_collinear_edges(p, q, edge_box, b, near_edges, collinear_edges);
+                collinear_found = true;
+            }
             bool along_edge = false;
-            for (std::size_t k2 = 0; k2 < near_edges.size() && !along_edge; ++k2) {
-                const std::size_t j = near_edges[k2];
+            for (std::size_t k2 = 0; k2 < collinear_edges.size() && !along_edge; ++k2) {
+                const std::size_t j = collinear_edges[k2];
                 const LocalPoint c = b[j], d = b[(j + 1) % nb];
-                if (on_segment(c, d, s.point) && on_segment(c, d, t.point)) {
+                // c, d, s and t are on one line: containment is a comparison of coordinates.
+                if (CGAL::collinear_are_ordered_along_line(to_point(c), to_point(s.point), to_point(d)) &&
+                    CGAL::collinear_are_ordered_along_line(to_point(c), to_point(t.point), to_point(d))) {
                     along_edge = true;
                     const bool same = AlongLine(s.point, t.point)(c, d);
                     (same ? flags.shared_same : flags.shared_opposite) = true;
