@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <new>
 
 #include <xxhash.h>
 
@@ -24,26 +25,36 @@ void advise_huge_pages(const void* data, std::size_t bytes) noexcept {
 
 std::uint64_t checksum64(const void* data, std::size_t size) noexcept { return XXH3_64bits(data, size); }
 
+StreamingChecksum64::StreamingChecksum64() : state_(XXH3_createState()) {
+    if (!state_) throw std::bad_alloc();
+    XXH3_64bits_reset(static_cast<XXH3_state_t*>(state_));
+}
+
+StreamingChecksum64::~StreamingChecksum64() { XXH3_freeState(static_cast<XXH3_state_t*>(state_)); }
+
+void StreamingChecksum64::update(const void* data, std::size_t size) noexcept {
+    XXH3_64bits_update(static_cast<XXH3_state_t*>(state_), data, size);
+}
+
+std::uint64_t StreamingChecksum64::digest() const noexcept {
+    return XXH3_64bits_digest(static_cast<const XXH3_state_t*>(state_));
+}
+
 std::uint64_t file_checksum(const std::string& path, std::uint64_t* size) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ArchiveError(path + ": cannot be read");
-    XXH3_state_t* state = XXH3_createState();
-    if (!state) throw std::bad_alloc();
-    XXH3_64bits_reset(state);
+    StreamingChecksum64 checksum;
     std::vector<char> block(1 << 20);
     std::uint64_t total = 0;
     while (in) {
         in.read(block.data(), static_cast<std::streamsize>(block.size()));
         const auto got = static_cast<std::size_t>(in.gcount());
-        XXH3_64bits_update(state, block.data(), got);
+        checksum.update(block.data(), got);
         total += got;
     }
-    const bool failed = in.bad();
-    const std::uint64_t hash = XXH3_64bits_digest(state);
-    XXH3_freeState(state);
-    if (failed) throw ArchiveError(path + ": read error");
+    if (in.bad()) throw ArchiveError(path + ": read error");
     if (size) *size = total;
-    return hash;
+    return checksum.digest();
 }
 
 // --- Writer ---------------------------------------------------------------------------------

@@ -1,19 +1,14 @@
 #include "osmag/io/writer.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <string_view>
 #include <vector>
 
 #include "markup.hpp"
+#include "osmag/io/atomic_file.hpp"
 #include "osmag/io/xml_text.hpp"
 
 namespace osmag::io {
@@ -237,32 +232,6 @@ private:
     }
 };
 
-std::string error_text(int error) { return std::strerror(error); }
-
-/// Removes the temporary file unless released.
-class TemporaryFile {
-public:
-    explicit TemporaryFile(std::string name, int fd) : name_(std::move(name)), fd_(fd) {}
-    ~TemporaryFile() {
-        if (fd_ >= 0) ::close(fd_);
-        if (!name_.empty()) ::unlink(name_.c_str());
-    }
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    int fd() const noexcept { return fd_; }
-    const std::string& name() const noexcept { return name_; }
-    int close() noexcept {
-        const int result = ::close(fd_);
-        fd_ = -1;
-        return result;
-    }
-    void release() noexcept { name_.clear(); }
-
-private:
-    std::string name_;
-    int fd_;
-};
-
 }  // namespace
 
 std::string write_string(const Document& document) {
@@ -285,67 +254,9 @@ void write_file(const Document& document, const std::string& path, const WriteOp
 }
 
 void write_text_file_atomically(const std::string& content, const std::string& path, const WriteOptions& options) {
-    namespace fs = std::filesystem;
-    if (path.empty()) throw WriteError("cannot write: no file name given");
-    const fs::path target(path);
-    struct stat existing;
-    const bool exists = ::stat(path.c_str(), &existing) == 0;
-    if (exists && !options.overwrite) throw WriteError(path + " exists; use -O/--overwrite to replace it");
-    if (exists && S_ISDIR(existing.st_mode)) throw WriteError("cannot write " + path + ": it is a folder");
-    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string name = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-    const int fd = ::mkstemp(name.data());
-    if (fd < 0)
-        throw WriteError("cannot write " + path + ": cannot create a file in " + folder.string() + ": " +
-                         error_text(errno));
-    TemporaryFile temporary(std::move(name), fd);
-    const char* data = content.data();
-    std::size_t left = content.size();
-    while (left > 0) {
-        const ssize_t written = ::write(temporary.fd(), data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            throw WriteError("cannot write " + path + ": " + error_text(errno));
-        }
-        data += written;
-        left -= static_cast<std::size_t>(written);
-    }
-    // An existing file keeps its permissions; a new one gets the usual 0666 & ~umask.
-    mode_t mode;
-    if (exists) {
-        mode = existing.st_mode & 07777;
-    } else {
-        const mode_t mask = ::umask(0);
-        ::umask(mask);
-        mode = 0666 & ~mask;
-    }
-    if (::fchmod(temporary.fd(), mode) != 0 || ::fsync(temporary.fd()) != 0 || temporary.close() != 0)
-        throw WriteError("cannot write " + path + ": " + error_text(errno));
-    if (options.overwrite) {
-        if (::rename(temporary.name().c_str(), path.c_str()) != 0)
-            throw WriteError("cannot write " + path + ": " + error_text(errno));
-    } else {
-        // Never replace a file that appeared meanwhile: link(2) fails if `path` exists.
-        if (::link(temporary.name().c_str(), path.c_str()) == 0) {
-            // The destructor removes the temporary name.
-        } else if (errno == EPERM || errno == EOPNOTSUPP || errno == ENOSYS) {
-            // A file system without hard links: check again, then rename.
-            if (::access(path.c_str(), F_OK) == 0) throw WriteError(path + " exists; use -O/--overwrite to replace it");
-            if (::rename(temporary.name().c_str(), path.c_str()) != 0)
-                throw WriteError("cannot write " + path + ": " + error_text(errno));
-            temporary.release();
-        } else {
-            const int error = errno;
-            if (error == EEXIST) throw WriteError(path + " exists; use -O/--overwrite to replace it");
-            throw WriteError("cannot write " + path + ": " + error_text(error));
-        }
-    }
-    if (options.overwrite) temporary.release();  // rename() consumed the temporary name
-    const int directory = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-    if (directory >= 0) {
-        ::fsync(directory);  // best effort: makes the new name durable
-        ::close(directory);
-    }
+    AtomicFile file(path, options);
+    file.write(content);
+    file.commit();
 }
 
 }  // namespace osmag::io

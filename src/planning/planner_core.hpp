@@ -2,6 +2,7 @@
 // by the constructor and refresh_costs(); queries read it only (const).
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "area_cells.hpp"
@@ -54,7 +55,8 @@ struct PlannerCore {
     /// each. Loading (graph, model and options set) runs load_search, while the cells are
     /// read beside it (AreaCells::read on sections.cells), then finish_load, which checks
     /// the cells against the tables and rebuilds what is cheap (point index, diagnostics).
-    void save(BinaryWriter& out) const;
+    /// `section_written` runs after each section (the file writer empties `out` there).
+    void save(BinaryWriter& out, const std::function<void()>& section_written) const;
     void load_search(PreparedSections& sections);
     void finish_load(const PreparedSections& sections);
 

@@ -1,13 +1,16 @@
 // The prepared planner file: header, INFO (versions, checksums, profile, options), the
-// map's ways, the graph, then the planner's parts (prepared_parts.cpp). Written in one
-// string and atomically; read from one memory mapping.
+// map's ways, the graph, then the planner's parts (prepared_parts.cpp). Written a section
+// at a time and atomically; read from one memory mapping.
 #include "osmag/planning/prepared.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <string_view>
 
 #include "osmag/core/binary.hpp"
-#include "osmag/io/writer.hpp"
+#include "osmag/io/atomic_file.hpp"
 #include "osmag/version.hpp"
 #include "planner_core.hpp"
 #include "prepared_format.hpp"
@@ -191,26 +194,28 @@ std::uint64_t prepared_options_checksum(const Profile& profile, const PlannerOpt
 namespace {
 
 template <class Part>
-void put_section(BinaryWriter& out, const char (&tag)[5], const Part& part) {
+void put_section(BinaryWriter& out, const char (&tag)[5], const Part& part, const std::function<void()>& written) {
     const std::size_t opened = out.begin_section(tag);
     part.save(out);
     out.end_section(opened);
+    written();
 }
 
 }  // namespace
 
-void PlannerCore::save(BinaryWriter& out) const {
-    put_section(out, "COST", costs);
-    put_section(out, "PGRF", passages);
-    put_section(out, "LAND", landmarks);
-    put_section(out, "HIER", hierarchy);
-    put_section(out, "CELL", cells);
+void PlannerCore::save(BinaryWriter& out, const std::function<void()>& section_written) const {
+    put_section(out, "COST", costs, section_written);
+    put_section(out, "PGRF", passages, section_written);
+    put_section(out, "LAND", landmarks, section_written);
+    put_section(out, "HIER", hierarchy, section_written);
+    put_section(out, "CELL", cells, section_written);
     const std::size_t opened = out.begin_section("STAT");
     for (const std::size_t n : {stats.leaf_areas, stats.usable_passages, stats.edges, stats.hierarchy_areas,
                                 stats.boundary_pairs, stats.cell_areas})
         out.put_size(n);
     for (const double ms : {stats.costs_ms, stats.graph_ms, stats.hierarchy_ms, stats.cells_ms}) out.put(ms);
     out.end_section(opened);
+    section_written();
 }
 
 void PlannerCore::load_search(PreparedSections& in) {
@@ -238,6 +243,42 @@ void PlannerCore::finish_load(const PreparedSections& in) {
 
 // --- Writing ------------------------------------------------------------------------------
 
+namespace {
+
+/// The file written a section at a time, so that only one section is in memory (a
+/// 100,000-area campus's file is 253 MB; its largest section 66 MB), and put in place
+/// atomically when finished. The payload's checksum is taken as the sections pass.
+class PreparedFileWriter {
+public:
+    PreparedFileWriter(const std::string& path, bool overwrite) : file_(path, {overwrite}) {}
+    BinaryWriter& buffer() noexcept { return buffer_; }
+
+    /// Appends what the buffer holds (whole sections only) to the file, and empties it.
+    void flush() {
+        const std::string& bytes = buffer_.bytes();
+        const auto written = static_cast<std::size_t>(file_.size());
+        const std::size_t prefix = std::min(bytes.size(), written < prepared_prefix_size ? prepared_prefix_size - written : 0);
+        checksum_.update(bytes.data() + prefix, bytes.size() - prefix);
+        file_.write(bytes);
+        buffer_.bytes().clear();
+    }
+
+    /// Fills in the header's payload size and checksum, then puts the file in place.
+    void finish() {
+        flush();
+        const std::uint64_t fields[2] = {file_.size() - prepared_prefix_size, checksum_.digest()};
+        file_.write_at(16, std::string_view(reinterpret_cast<const char*>(fields), sizeof fields));
+        file_.commit();
+    }
+
+private:
+    io::AtomicFile file_;
+    BinaryWriter buffer_;
+    StreamingChecksum64 checksum_;
+};
+
+}  // namespace
+
 void Planner::save_prepared(const std::string& path, const std::string& source_map,
                             const model::BuildOptions& build, bool overwrite) const {
     const auto* profile_model = dynamic_cast<const ProfileCostModel*>(impl_->model.get());
@@ -256,27 +297,25 @@ void Planner::save_prepared(const std::string& path, const std::string& source_m
     info.build = build;
     info.options_checksum = prepared_options_checksum(info.profile, info.options, build);
 
-    BinaryWriter out;
+    PreparedFileWriter file(path, overwrite);
+    BinaryWriter& out = file.buffer();
     out.bytes().append(prepared_magic, sizeof prepared_magic);
     out.put(prepared_format_version);
     out.put(prepared_byte_order_mark);
-    out.put<std::uint64_t>(0), out.put<std::uint64_t>(0);  // payload size and checksum, below
+    out.put<std::uint64_t>(0), out.put<std::uint64_t>(0);  // payload size and checksum: finish()
     std::size_t opened = out.begin_section("INFO");
     put_info_section(out, info);
     out.end_section(opened);
     opened = out.begin_section("DOCU");
     put_document_section(out, impl_->graph->document());
     out.end_section(opened);
+    file.flush();
     opened = out.begin_section("GRPH");
     impl_->graph->save(out);
     out.end_section(opened);
-    impl_->save(out);
-    std::string& bytes = out.bytes();
-    const std::uint64_t payload_size = bytes.size() - prepared_prefix_size;
-    const std::uint64_t payload_checksum = checksum64(bytes.data() + prepared_prefix_size, payload_size);
-    std::memcpy(&bytes[16], &payload_size, 8);
-    std::memcpy(&bytes[24], &payload_checksum, 8);
-    io::write_text_file_atomically(bytes, path, {overwrite});
+    file.flush();
+    impl_->save(out, [&file] { file.flush(); });
+    file.finish();
 }
 
 }  // namespace osmag::planning

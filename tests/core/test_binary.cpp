@@ -3,6 +3,7 @@
 // advised for huge pages before they are first written.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
@@ -92,4 +93,17 @@ TEST_CASE("binary archive: large tables are read into huge-page advised memory",
     const std::string flags = vm_flags_at(reinterpret_cast<const void*>(first));
     INFO(flags);
     CHECK(flags.find(" hg") != std::string::npos);
+}
+
+TEST_CASE("binary: a checksum taken in pieces equals the one of the whole", "[core][binary]") {
+    std::string bytes;
+    for (int i = 0; i < 5000; ++i) bytes += static_cast<char>(i * 7919 % 251);
+    for (const std::size_t piece : {std::size_t{1}, std::size_t{31}, std::size_t{256}, std::size_t{4999}}) {
+        osmag::StreamingChecksum64 checksum;
+        for (std::size_t at = 0; at < bytes.size(); at += piece)
+            checksum.update(bytes.data() + at, std::min(piece, bytes.size() - at));
+        CHECK(checksum.digest() == osmag::checksum64(bytes.data(), bytes.size()));
+    }
+    CHECK(osmag::StreamingChecksum64().digest() == osmag::checksum64("", 0));
+    CHECK(osmag::checksum64("a", 1) != osmag::checksum64("b", 1));
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "osmag/io/atomic_file.hpp"
 #include "osmag/io/reader.hpp"
 #include "osmag/io/writer.hpp"
 #include "osmag/io/xml_text.hpp"
@@ -438,4 +439,39 @@ TEST_CASE("writer: the end of the file after </osm> is kept as it was") {
     }
     const std::string with_comment = josm_header + "</osm>\n<!-- after -->\n";
     CHECK(write_string(read_string(with_comment).document) == with_comment);
+}
+
+TEST_CASE("atomic file: written in pieces and patched, in place only on commit") {
+    const std::string dir = osmag::test::temp_dir();
+    const std::string path = dir + "/planner.osmagp";
+    {
+        AtomicFile file(path, {});
+        file.write("header:????;");
+        file.write("body");
+        CHECK(file.size() == 16);
+        file.write_at(7, "1234");
+        CHECK_FALSE(fs::exists(path));  // nothing at the path before commit()
+        CHECK(folder_entries(dir).size() == 1);
+        file.commit();
+    }
+    CHECK(osmag::test::read_text(path) == "header:1234;body");
+    CHECK(folder_entries(dir) == std::vector<std::string>{"planner.osmagp"});
+    // Refused before anything is written: the caller's work is not wasted.
+    CHECK_THROWS_WITH(AtomicFile(path, {}), path + " exists; use -O/--overwrite to replace it");
+    {
+        AtomicFile abandoned(path, {true});
+        abandoned.write("half a file");
+    }  // destroyed without commit(), as when a writer throws midway
+    CHECK(osmag::test::read_text(path) == "header:1234;body");
+    CHECK(folder_entries(dir) == std::vector<std::string>{"planner.osmagp"});
+    REQUIRE(::chmod(path.c_str(), 0600) == 0);
+    {
+        AtomicFile replaced(path, {true});
+        replaced.write("new");
+        replaced.commit();
+    }
+    CHECK(osmag::test::read_text(path) == "new");
+    struct stat info;
+    REQUIRE(::stat(path.c_str(), &info) == 0);
+    CHECK((info.st_mode & 0777) == 0600);
 }

@@ -45,6 +45,20 @@ std::uint64_t checksum64(const void* data, std::size_t size) noexcept;
 /// Of a whole file, read in blocks. Throws ArchiveError when it cannot be read.
 std::uint64_t file_checksum(const std::string& path, std::uint64_t* size = nullptr);
 
+/// checksum64 of bytes given in pieces: digest() equals checksum64 of their concatenation.
+class StreamingChecksum64 {
+public:
+    StreamingChecksum64();  ///< throws std::bad_alloc
+    ~StreamingChecksum64();
+    StreamingChecksum64(const StreamingChecksum64&) = delete;
+    StreamingChecksum64& operator=(const StreamingChecksum64&) = delete;
+    void update(const void* data, std::size_t size) noexcept;
+    std::uint64_t digest() const noexcept;
+
+private:
+    void* state_;  ///< XXH3_state_t, kept out of this header
+};
+
 /// Appends values to a byte string. Only trivially copyable types go in as raw bytes.
 class BinaryWriter {
 public:

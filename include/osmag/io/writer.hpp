@@ -47,7 +47,8 @@ void write_stream(const Document& document, std::ostream& out);
 /// use -O/--overwrite to replace it", folder missing or not writable, disk full.
 void write_file(const Document& document, const std::string& path, const WriteOptions& options = {});
 
-/// The same atomic replacement for any text content (JSON, SVG … written by the CLI).
+/// The same atomic replacement for any text content (JSON, SVG … written by the CLI);
+/// io::AtomicFile (atomic_file.hpp) writes a file in pieces the same way.
 void write_text_file_atomically(const std::string& content, const std::string& path,
                                 const WriteOptions& options = {});
 

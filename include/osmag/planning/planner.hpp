@@ -281,7 +281,8 @@ public:
     /// queries.
     void refresh_costs();
 
-    /// Writes the precomputation to `path` (planning/prepared.hpp), atomically; an existing
+    /// Writes the precomputation to `path` (planning/prepared.hpp), atomically and a section
+    /// at a time (beside the planner, memory for its largest section only); an existing
     /// file is replaced only with `overwrite` (else io::WriteError). `source_map` is the
     /// file the graph was read from (its checksum goes in), `build` the options it was
     /// built with. The cost model must be a ProfileCostModel (any radius):
