@@ -28,8 +28,8 @@ AtomicFile::AtomicFile(std::string path, const WriteOptions& options)
     if (existed_ && S_ISDIR(existing.st_mode)) throw WriteError("cannot write " + path_ + ": it is a folder");
     existing_mode_ = existed_ ? existing.st_mode & 07777 : 0;
     const std::string folder = folder_of(path_);
-    temporary_ = (std::filesystem::path(folder) / ("." + std::filesystem::path(path_).filename().string() + ".tmp-XXXXXX"))
-                     .string();
+    const std::string name = "." + std::filesystem::path(path_).filename().string() + ".tmp-XXXXXX";
+    temporary_ = (std::filesystem::path(folder) / name).string();
     fd_ = ::mkstemp(temporary_.data());
     if (fd_ < 0) {
         const int error = errno;

@@ -257,7 +257,8 @@ public:
     void flush() {
         const std::string& bytes = buffer_.bytes();
         const auto written = static_cast<std::size_t>(file_.size());
-        const std::size_t prefix = std::min(bytes.size(), written < prepared_prefix_size ? prepared_prefix_size - written : 0);
+        const std::size_t in_prefix = written < prepared_prefix_size ? prepared_prefix_size - written : 0;
+        const std::size_t prefix = std::min(bytes.size(), in_prefix);  // not checksummed
         checksum_.update(bytes.data() + prefix, bytes.size() - prefix);
         file_.write(bytes);
         buffer_.bytes().clear();

@@ -66,8 +66,11 @@ TEST_CASE("relate agrees with exact Boolean areas on lattice polygons, on and of
     int sharing_walls = 0, overlapping = 0, nested = 0;
     for (int trial = 0; trial < 1500; ++trial) {
         const auto& m = maps[trial % 3];
-        const Ring a = shuffled(transformed(with_points_on_edges(random_shape(random), random), m[0], m[1], m[2], m[3]), random);
-        const Ring b = shuffled(transformed(with_points_on_edges(random_shape(random), random), m[0], m[1], m[2], m[3]), random);
+        const auto draw = [&] {
+            return shuffled(transformed(with_points_on_edges(random_shape(random), random), m[0], m[1], m[2], m[3]), random);
+        };
+        const Ring a = draw();
+        const Ring b = draw();
         REQUIRE(is_simple(a));
         REQUIRE(is_simple(b));
         const Relation ab = relate(a, b), ba = relate(b, a);
