@@ -89,8 +89,8 @@ void find_collinear_edges(LocalPoint p, LocalPoint q, const Box& edge_box, const
     out.clear();
     const std::size_t nb = b.size();
     const Point pp = to_point(p), pq = to_point(q);
-    // On an axis-parallel line, collinear means an equal coordinate: no exact arithmetic,
-    // which CGAL needs whenever the answer is "collinear"; so does an equal point.
+    // A shared node, or an equal coordinate on an axis-parallel line, decides it without the
+    // exact arithmetic CGAL needs whenever the answer is "collinear".
     const auto on_line = [&](LocalPoint r) {
         if (r == p || r == q) return true;  // a shared node, the usual case
         if (p.y == q.y) return r.y == p.y;
