@@ -46,21 +46,13 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::fail(int error) const { throw WriteError("cannot write " + path_ + ": " + std::strerror(error)); }
 
 void AtomicFile::write(std::string_view bytes) {
-    const char* data = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t written = ::write(fd_, data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            fail(errno);
-        }
-        data += written;
-        left -= static_cast<std::size_t>(written);
-    }
+    put(size_, bytes);
     size_ += bytes.size();
 }
 
-void AtomicFile::write_at(std::uint64_t offset, std::string_view bytes) {
+void AtomicFile::write_at(std::uint64_t offset, std::string_view bytes) { put(offset, bytes); }
+
+void AtomicFile::put(std::uint64_t offset, std::string_view bytes) {
     const char* data = bytes.data();
     std::size_t left = bytes.size();
     while (left > 0) {

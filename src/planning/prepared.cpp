@@ -4,7 +4,6 @@
 #include "osmag/planning/prepared.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <string_view>

@@ -35,6 +35,7 @@ public:
     void commit();
 
 private:
+    void put(std::uint64_t offset, std::string_view bytes);  ///< all of it, retrying short writes
     [[noreturn]] void fail(int error) const;
 
     std::string path_;
