@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "osmag/core/arena.hpp"
 #include "osmag/core/binary.hpp"
 #include "traversal_costs_impl.hpp"
 
@@ -120,8 +121,9 @@ void get_rings(BinaryReader& in, const model::AreaGraph& graph, const AreaCosts&
     r.outline_simple = in.get_bool("outline simple");
 }
 
-std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::AreaGraph& graph, AreaCosts& view) {
-    auto r = std::make_shared<AreaResult>();
+std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::AreaGraph& graph, AreaCosts& view,
+                                             const std::shared_ptr<MonotonicArena>& arena) {
+    auto r = std::allocate_shared<AreaResult>(ArenaAllocator<AreaResult>(arena));
     view = get_costs(in, graph);
     r->site_planner = in.get_vector<int>("site planners");
     get_rings(in, graph, view, *r);
@@ -157,9 +159,12 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     reserve_huge(next.areas, count);
     next.results.reserve(count);
     next.slot_of_area.assign(graph.areas().size(), Impl::no_slot);
+    // The results (not the public views) share one arena: a few huge pages, not a heap
+    // block per area.
+    const auto arena = std::make_shared<MonotonicArena>();
     for (std::size_t k = 0; k < count; ++k) {
         AreaCosts view;
-        auto result = get_result(in, graph, view);
+        auto result = get_result(in, graph, view, arena);
         const auto& a = graph.area(view.area);
         if (!a.is_leaf() || !model::is_free_space(a.type) || next.slot(view.area))
             in.fail("cost table for an area that has none");

@@ -13,8 +13,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 #include "osmag/geometry/kernel.hpp"
 #include "osmag/geometry/polygon.hpp"
@@ -243,6 +249,7 @@ std::vector<bool> merge_convex_cells(HalfEdges& h, const std::vector<LocalPoint>
 
 }  // namespace
 
+// The cells while they are cut or read: growable arrays (a thread's scratch, when read).
 struct ConvexCells::Impl {
     bool valid = false;
     std::vector<LocalPoint> vertices;
@@ -263,18 +270,99 @@ struct ConvexCells::Impl {
         std::sort(sorted.begin(), sorted.end(),
                   [this](std::uint32_t a, std::uint32_t b) { return less(vertices[a], vertices[b]); });
     }
+
+    void build(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep);
+    std::optional<std::vector<std::int32_t>> collect_cells(const HalfEdges& h, const std::vector<bool>& removed);
+    bool build_dual_tree(const HalfEdges& h, const std::vector<bool>& removed,
+                         const std::vector<std::int32_t>& cell_of);
+    void read(BinaryReader& in);
+};
+
+// The same arrays where queries read them: views into one block, with this at its start
+// (trivially destructible: the block is freed as raw memory).
+struct ConvexCells::Layout {
+    bool valid = false;
+    ArrayView<LocalPoint> vertices;
+    ArrayView<std::uint32_t> cell_begin, cell_vertices;
+    ArrayView<Box> boxes;
+    ArrayView<std::int32_t> parent;
+    ArrayView<std::uint32_t> depth;
+    ArrayView<std::array<std::uint32_t, 2>> parent_edge;
+    ArrayView<std::uint32_t> edge_cell, sorted;
+
     std::optional<std::uint32_t> vertex_index(LocalPoint p) const {
         const auto it = std::lower_bound(sorted.begin(), sorted.end(), p,
                                          [this](std::uint32_t e, LocalPoint q) { return less(vertices[e], q); });
         if (it == sorted.end() || !same(vertices[*it], p)) return std::nullopt;
         return *it;
     }
-
-    void build(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep);
-    std::optional<std::vector<std::int32_t>> collect_cells(const HalfEdges& h, const std::vector<bool>& removed);
-    bool build_dual_tree(const HalfEdges& h, const std::vector<bool>& removed,
-                         const std::vector<std::int32_t>& cell_of);
 };
+
+namespace {
+
+using Layout = ConvexCells::Layout;
+static_assert(std::is_trivially_destructible_v<Layout>);
+
+constexpr std::size_t padded(std::size_t bytes) {
+    constexpr std::size_t a = MonotonicArena::alignment;
+    return (bytes + a - 1) / a * a;
+}
+
+template <class T>
+std::size_t padded_bytes(const std::vector<T>& values) {
+    return padded(values.size() * sizeof(T));
+}
+
+template <class T>
+ArrayView<T> place(std::byte*& at, const std::vector<T>& values) {
+    if (!values.empty()) std::memcpy(at, values.data(), values.size() * sizeof(T));
+    const ArrayView<T> view(reinterpret_cast<const T*>(at), values.size());
+    at += padded_bytes(values);
+    return view;
+}
+
+const Layout& no_cells() {
+    static const Layout empty;
+    return empty;
+}
+
+}  // namespace
+
+std::size_t ConvexCells::block_bytes(const Impl& im) {
+    return padded(sizeof(Layout)) + padded_bytes(im.vertices) + padded_bytes(im.cell_begin) +
+           padded_bytes(im.cell_vertices) + padded_bytes(im.boxes) + padded_bytes(im.parent) +
+           padded_bytes(im.depth) + padded_bytes(im.parent_edge) + padded_bytes(im.edge_cell) +
+           padded_bytes(im.sorted);
+}
+
+const ConvexCells::Layout* ConvexCells::pack(const Impl& im, void* block) {
+    auto* layout = new (block) Layout;
+    auto* at = static_cast<std::byte*>(block) + padded(sizeof(Layout));
+    layout->valid = im.valid;
+    layout->vertices = place(at, im.vertices);
+    layout->cell_begin = place(at, im.cell_begin);
+    layout->cell_vertices = place(at, im.cell_vertices);
+    layout->boxes = place(at, im.boxes);
+    layout->parent = place(at, im.parent);
+    layout->depth = place(at, im.depth);
+    layout->parent_edge = place(at, im.parent_edge);
+    layout->edge_cell = place(at, im.edge_cell);
+    layout->sorted = place(at, im.sorted);
+    return layout;
+}
+
+ConvexCells::ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena) : layout_(&no_cells()) {
+    if (!im.valid) return;
+    const std::size_t bytes = block_bytes(im);
+    if (arena) {
+        layout_ = pack(im, arena->allocate(bytes));
+        storage_ = arena;
+    } else {
+        std::shared_ptr<std::byte> block(new std::byte[bytes], std::default_delete<std::byte[]>());
+        layout_ = pack(im, block.get());
+        storage_ = std::move(block);
+    }
+}
 
 void ConvexCells::Impl::build(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep_points) {
     if (ring.size() < 3 || !is_simple_counterclockwise(ring)) return;
@@ -359,25 +447,34 @@ bool ConvexCells::Impl::build_dual_tree(const HalfEdges& h, const std::vector<bo
 }
 
 ConvexCells::ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep)
-    : impl_(std::make_unique<Impl>()) {
-    impl_->build(ring, keep);
-    if (!impl_->valid) *impl_ = Impl{};
+    : layout_(&no_cells()) {
+    Impl im;
+    im.build(ring, keep);
+    if (im.valid) *this = ConvexCells(im, nullptr);
 }
-ConvexCells::ConvexCells() : impl_(std::make_unique<Impl>()) {}
+ConvexCells::ConvexCells() : layout_(&no_cells()) {}
 ConvexCells::~ConvexCells() = default;
-ConvexCells::ConvexCells(ConvexCells&&) noexcept = default;
-ConvexCells& ConvexCells::operator=(ConvexCells&&) noexcept = default;
+ConvexCells::ConvexCells(ConvexCells&& other) noexcept
+    : layout_(std::exchange(other.layout_, &no_cells())), storage_(std::move(other.storage_)) {}
+ConvexCells& ConvexCells::operator=(ConvexCells&& other) noexcept {
+    if (this != &other) {
+        layout_ = std::exchange(other.layout_, &no_cells());
+        storage_ = std::move(other.storage_);
+    }
+    return *this;
+}
 
-bool ConvexCells::valid() const noexcept { return impl_->valid; }
-std::size_t ConvexCells::cell_count() const noexcept { return impl_->boxes.size(); }
-const std::vector<LocalPoint>& ConvexCells::vertices() const noexcept { return impl_->vertices; }
+bool ConvexCells::valid() const noexcept { return layout_->valid; }
+std::size_t ConvexCells::cell_count() const noexcept { return layout_->boxes.size(); }
+ArrayView<LocalPoint> ConvexCells::vertices() const noexcept { return layout_->vertices; }
 std::vector<std::uint32_t> ConvexCells::cell(std::uint32_t c) const {
-    const auto& im = *impl_;
-    return {im.cell_vertices.begin() + im.cell_begin.at(c), im.cell_vertices.begin() + im.cell_begin.at(c + 1)};
+    const auto& im = *layout_;
+    if (c >= im.boxes.size()) throw std::out_of_range("ConvexCells::cell: no cell " + std::to_string(c));
+    return {im.cell_vertices.begin() + im.cell_begin[c], im.cell_vertices.begin() + im.cell_begin[c + 1]};
 }
 
 std::optional<std::uint32_t> ConvexCells::locate(const Site& site) const {
-    const auto& im = *impl_;
+    const auto& im = *layout_;
     if (!im.valid) return std::nullopt;
     const EdgePoint p = make_point(site);
     const LocalPoint a = site.a, b = site.is_point() ? a : site.b;
@@ -400,7 +497,7 @@ std::optional<std::uint32_t> ConvexCells::locate(const Site& site) const {
 }
 
 std::optional<ConvexCells::BoundaryEdge> ConvexCells::boundary_edge(LocalPoint a, LocalPoint b) const {
-    const auto& im = *impl_;
+    const auto& im = *layout_;
     if (!im.valid) return std::nullopt;
     const auto ia = im.vertex_index(a), ib = im.vertex_index(b);
     if (!ia || !ib) return std::nullopt;
@@ -415,7 +512,7 @@ std::optional<ConvexCells::BoundaryEdge> ConvexCells::boundary_edge(LocalPoint a
 }
 
 void ConvexCells::append_portals(std::uint32_t from, std::uint32_t to, std::vector<Portal>& portals) const {
-    const auto& im = *impl_;
+    const auto& im = *layout_;
     // Leaving cell c for its parent through c's edge u → v: v on the left.
     const auto up = [&](std::uint32_t c) {
         const auto& e = im.parent_edge[c];
@@ -461,59 +558,64 @@ std::optional<std::vector<LocalPoint>> ConvexCells::shortest_path(const Site& fr
 // --- The prepared planner file --------------------------------------------------------------
 
 void ConvexCells::save(BinaryWriter& out) const {
-    const auto& im = *impl_;
+    const auto& im = *layout_;
     out.put_bool(im.valid);
-    out.put_vector(im.vertices);
-    out.put_vector(im.cell_begin);
-    out.put_vector(im.cell_vertices);
-    out.put_vector(im.boxes);
-    out.put_vector(im.parent);
-    out.put_vector(im.depth);
-    out.put_vector(im.parent_edge);
-    out.put_vector(im.edge_cell);
+    out.put_array(im.vertices.data(), im.vertices.size());
+    out.put_array(im.cell_begin.data(), im.cell_begin.size());
+    out.put_array(im.cell_vertices.data(), im.cell_vertices.size());
+    out.put_array(im.boxes.data(), im.boxes.size());
+    out.put_array(im.parent.data(), im.parent.size());
+    out.put_array(im.depth.data(), im.depth.size());
+    out.put_array(im.parent_edge.data(), im.parent_edge.size());
+    out.put_array(im.edge_cell.data(), im.edge_cell.size());
 }
 
-ConvexCells ConvexCells::load(BinaryReader& in) {
-    ConvexCells cells;
-    auto& im = *cells.impl_;
-    im.valid = in.get_bool("cells valid");
-    im.vertices = in.get_vector<LocalPoint>("cell vertices");
-    im.cell_begin = in.get_vector<std::uint32_t>("cell offsets");
-    im.cell_vertices = in.get_vector<std::uint32_t>("cell vertex indices");
-    im.boxes = in.get_vector<Box>("cell boxes");
-    im.parent = in.get_vector<std::int32_t>("cell parents");
-    im.depth = in.get_vector<std::uint32_t>("cell depths");
-    im.parent_edge = in.get_vector<std::array<std::uint32_t, 2>>("cell parent edges");
-    im.edge_cell = in.get_vector<std::uint32_t>("edge cells");
-    const auto n = static_cast<std::uint32_t>(im.vertices.size());
-    const std::size_t count = im.boxes.size();
-    in.check_points(im.vertices, "cell vertices");
-    for (const auto& box : im.boxes) {
+void ConvexCells::Impl::read(BinaryReader& in) {
+    valid = in.get_bool("cells valid");
+    in.get_vector("cell vertices", vertices);
+    in.get_vector("cell offsets", cell_begin);
+    in.get_vector("cell vertex indices", cell_vertices);
+    in.get_vector("cell boxes", boxes);
+    in.get_vector("cell parents", parent);
+    in.get_vector("cell depths", depth);
+    in.get_vector("cell parent edges", parent_edge);
+    in.get_vector("edge cells", edge_cell);
+    const auto n = static_cast<std::uint32_t>(vertices.size());
+    const std::size_t count = boxes.size();
+    in.check_points(vertices, "cell vertices");
+    for (const auto& box : boxes) {
         in.check_point(box.min_x, box.min_y, "cell box");
         in.check_point(box.max_x, box.max_y, "cell box");
     }
-    if (im.vertices.size() >= 0xffffffffu || im.cell_begin.size() != (count ? count + 1 : 0) ||
-        im.parent.size() != count || im.depth.size() != count || im.parent_edge.size() != count ||
-        im.edge_cell.size() != (count ? n : 0) || (im.valid && count == 0))
+    if (vertices.size() >= 0xffffffffu || cell_begin.size() != (count ? count + 1 : 0) || parent.size() != count ||
+        depth.size() != count || parent_edge.size() != count || edge_cell.size() != (count ? n : 0) ||
+        (valid && count == 0))
         in.fail("convex cells of inconsistent sizes");
     for (std::size_t c = 0; c < count; ++c)
-        if (im.cell_begin[c] > im.cell_begin[c + 1]) in.fail("cell offsets not ascending");
-    if (count && (im.cell_begin.front() != 0 || im.cell_begin.back() != im.cell_vertices.size()))
+        if (cell_begin[c] > cell_begin[c + 1]) in.fail("cell offsets not ascending");
+    if (count && (cell_begin.front() != 0 || cell_begin.back() != cell_vertices.size()))
         in.fail("cell offsets do not cover the cells");
-    in.check_indices(im.cell_vertices, n, "cell vertex");
-    in.check_indices(im.edge_cell, static_cast<std::uint32_t>(count), "edge cell");
-    for (const auto& e : im.parent_edge)
+    in.check_indices(cell_vertices, n, "cell vertex");
+    in.check_indices(edge_cell, static_cast<std::uint32_t>(count), "edge cell");
+    for (const auto& e : parent_edge)
         if (e[0] >= n || e[1] >= n) in.fail("portal vertex out of range");
     // A tree rooted at cell 0: each parent one level up, so that walks up always end.
     for (std::size_t c = 0; c < count; ++c) {
-        const std::int32_t p = im.parent[c];
-        const bool root_ok = c == 0 && p == -1 && im.depth[0] == 0;
-        const bool child_ok = c > 0 && p >= 0 && static_cast<std::size_t>(p) < count &&
-                              im.depth[c] == im.depth[static_cast<std::size_t>(p)] + 1;
+        const std::int32_t p = parent[c];
+        const bool root_ok = c == 0 && p == -1 && depth[0] == 0;
+        const bool child_ok =
+            c > 0 && p >= 0 && static_cast<std::size_t>(p) < count && depth[c] == depth[static_cast<std::size_t>(p)] + 1;
         if (!root_ok && !child_ok) in.fail("cells do not form a tree");
     }
-    im.sort_vertices();
-    return cells;
+    sort_vertices();
+}
+
+ConvexCells ConvexCells::load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena) {
+    // Read into this thread's scratch arrays (no fresh memory per area), then copied into
+    // one block.
+    thread_local Impl scratch;
+    scratch.read(in);
+    return ConvexCells(scratch, arena);
 }
 
 }  // namespace osmag::geometry

@@ -42,7 +42,7 @@ std::size_t AreaCells::build(const PassageGraph& passages, AreaCells* previous, 
     });
     std::size_t built = 0;
     for (AreaIndex area = 0; area < na; ++area) {
-        built += tables_[area] != nullptr;
+        built += tables_[area].has_value();
         if (reused) *reused += taken[area];
     }
     return built;
@@ -52,10 +52,11 @@ bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source
     const auto& graph = *passages_->graph;
     const auto* table = passages_->table[area];
     if (!table) return false;
-    std::unique_ptr<geometry::ConvexCells> cells;
+    std::optional<geometry::ConvexCells> cells;
     const bool taken = source != model::no_index;
     if (taken) {
         cells = std::move(previous->tables_[source]);
+        previous->tables_[source].reset();
     } else {
         const auto outline = passages_->costs->free_space_outline(area);
         if (!outline || !outline->simple) return false;
@@ -63,7 +64,7 @@ bool AreaCells::build_area(AreaIndex area, AreaCells* previous, AreaIndex source
         std::vector<LocalPoint> keep;
         for (const PassageIndex p : table->passages)
             for (const auto& point : graph.passage(p).points) keep.push_back(point);
-        cells = std::make_unique<geometry::ConvexCells>(*outline->ring, keep);
+        cells.emplace(*outline->ring, keep);
     }
     if (!cells->valid()) return taken;
     locate_crossings(area, *cells);

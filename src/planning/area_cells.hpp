@@ -38,7 +38,7 @@ public:
 
     /// The cells of `area`, or nullptr when it has none.
     const geometry::ConvexCells* cells(AreaIndex area) const {
-        return area < tables_.size() ? tables_[area].get() : nullptr;
+        return area < tables_.size() && tables_[area] ? &*tables_[area] : nullptr;
     }
     /// The cell holding the crossing of passage position i of `area`, or -1 (none, or the
     /// passage is unusable). Precondition: cells(area).
@@ -58,7 +58,7 @@ private:
     void locate_crossings(AreaIndex area, const geometry::ConvexCells& cells);
 
     const PassageGraph* passages_ = nullptr;
-    std::vector<std::unique_ptr<geometry::ConvexCells>> tables_;  // per area
+    std::vector<std::optional<geometry::ConvexCells>> tables_;  // per area
     std::vector<std::vector<std::int32_t>> crossing_cell_;        // per area and passage position; -1: none
     // Per area: the cost table the cells were cut from (TraversalCosts::table_handle),
     // held so that its identity stays unique: Planner::update reuses the cells for it.

@@ -113,7 +113,10 @@ void Hierarchy::save(BinaryWriter& out) const {
 void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
     const std::size_t na = passages.table.size();
     const auto np = static_cast<std::uint32_t>(passages.crossing.size());
-    std::vector<Summary> summaries(in.get_count("summaries", 17));
+    std::vector<Summary> summaries;
+    const std::size_t count = in.get_count("summaries", 17);
+    reserve_huge(summaries, count);
+    summaries.resize(count);
     if (!summaries.empty() && summaries.size() != na) in.fail("summaries: wrong size");
     for (auto& s : summaries) {
         s.valid = in.get_bool("summary");
@@ -152,7 +155,7 @@ void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
 void AreaCells::save(BinaryWriter& out) const {
     out.put_count(tables_.size());
     for (std::size_t a = 0; a < tables_.size(); ++a) {
-        out.put_bool(tables_[a] != nullptr);
+        out.put_bool(tables_[a].has_value());
         if (tables_[a]) tables_[a]->save(out);
         out.put_vector(crossing_cell_[a]);
     }
@@ -164,8 +167,10 @@ void AreaCells::read(BinaryReader& in) {
     tables_.resize(na);
     crossing_cell_.assign(na, {});
     sources_.assign(na, nullptr);
+    // Every area's cells in one arena: a few huge pages instead of a heap block per array.
+    const auto arena = std::make_shared<MonotonicArena>();
     for (std::size_t a = 0; a < na; ++a) {
-        if (in.get_bool("cells")) tables_[a] = std::make_unique<geometry::ConvexCells>(geometry::ConvexCells::load(in));
+        if (in.get_bool("cells")) tables_[a] = geometry::ConvexCells::load(in, arena);
         crossing_cell_[a] = in.get_vector<std::int32_t>("crossing cells");
         const std::size_t cells = tables_[a] ? tables_[a]->cell_count() : 0;
         for (const auto c : crossing_cell_[a])

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "osmag/core/binary.hpp"
 #include "osmag/geometry/convex_cells.hpp"
 #include "osmag/geometry/funnel.hpp"
 #include "osmag/geometry/polygon.hpp"
@@ -215,4 +216,58 @@ TEST_CASE("a string pulled through two polygons glued along a chord is the short
     }
     CHECK(compared > 2000);
     CHECK(crossings_checked == compared);
+}
+
+TEST_CASE("convex cells read back into an arena answer as the ones cut", "[geometry][funnel]") {
+    std::mt19937 rng(77);
+    const auto arena = std::make_shared<osmag::MonotonicArena>();
+    std::vector<PolygonShortestPaths> polygons;
+    std::vector<ConvexCells> cut, loaded;
+    osmag::BinaryWriter out;
+    for (int polygon = 0; polygon < 12; ++polygon) {
+        polygons.emplace_back(random_star(rng, 9 + 5 * polygon));
+        cut.emplace_back(polygons.back().ring(), std::vector<LocalPoint>{});
+        REQUIRE(cut.back().valid());
+        cut.back().save(out);
+    }
+    ConvexCells({LocalPoint{0, 0}, LocalPoint{1, 1}}, {}).save(out);  // no cells: two points
+    osmag::BinaryReader in(out.bytes().data(), out.bytes().size(), "cells");
+    for (std::size_t k = 0; k < cut.size(); ++k) loaded.push_back(ConvexCells::load(in, arena));
+    const ConvexCells none = ConvexCells::load(in);
+    in.expect_end();
+    CHECK_FALSE(none.valid());
+    CHECK(none.cell_count() == 0);
+    const std::size_t used = arena->bytes_used();
+    CHECK(used > 0);
+    CHECK(arena->chunk_count() == 1);  // twelve areas' arrays in one chunk
+    // Saved again, the same bytes; the same cells, paths and boundary edges.
+    osmag::BinaryWriter again;
+    for (const auto& cells : loaded) cells.save(again);
+    none.save(again);
+    CHECK(again.bytes() == out.bytes());
+    for (std::size_t k = 0; k < cut.size(); ++k) {
+        INFO("polygon " << k);
+        const auto &a = cut[k], &b = loaded[k];
+        REQUIRE(b.cell_count() == a.cell_count());
+        for (std::uint32_t c = 0; c < a.cell_count(); ++c) CHECK(b.cell(c) == a.cell(c));
+        const auto sites = sites_in(rng, polygons[k], 8);
+        for (std::size_t i = 0; i + 1 < sites.size(); ++i) {
+            const auto from = a.locate(sites[i]), to = a.locate(sites[i + 1]);
+            REQUIRE(from);
+            REQUIRE(to);
+            CHECK(b.locate(sites[i]) == from);
+            CHECK(b.shortest_path(sites[i], *from, sites[i + 1], *to) == a.shortest_path(sites[i], *from, sites[i + 1], *to));
+        }
+        const auto v = a.vertices();
+        CHECK(b.boundary_edge(v[0], v[1]).has_value());
+        CHECK(b.boundary_edge(v[0], v[1])->cell == a.boundary_edge(v[0], v[1])->cell);
+    }
+    CHECK_THROWS_AS(loaded.front().cell(static_cast<std::uint32_t>(loaded.front().cell_count())), std::out_of_range);
+    // Moved, the cells go with their arena's block; what is left has none.
+    ConvexCells moved = std::move(loaded.front());
+    CHECK(moved.valid());
+    CHECK_FALSE(loaded.front().valid());
+    CHECK(loaded.front().cell_count() == 0);
+    CHECK(loaded.front().vertices().empty());
+    CHECK(arena->bytes_used() == used);
 }

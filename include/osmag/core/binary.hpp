@@ -83,9 +83,14 @@ public:
     /// Elements as raw bytes. T must have no padding (so the file's bytes are defined).
     template <class T>
     void put_vector(const std::vector<T>& values) {
+        put_array(values.data(), values.size());
+    }
+    /// `count` elements from `values`, as put_vector writes them.
+    template <class T>
+    void put_array(const T* values, std::size_t count) {
         static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
-        put_count(values.size());
-        if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+        put_count(count);
+        if (count) bytes_.append(reinterpret_cast<const char*>(values), count * sizeof(T));
     }
     void put_bools(const std::vector<bool>& values);
     void put_strings(const std::vector<std::string>& values);
@@ -141,6 +146,16 @@ public:
         if (n) std::memcpy(values.data(), data_ + offset_, n * sizeof(T));
         offset_ += n * sizeof(T);
         return values;
+    }
+    /// The same into `values`, whose memory is reused when it is large enough (a
+    /// reader's scratch arrays).
+    template <class T>
+    void get_vector(const char* what, std::vector<T>& values) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool>);
+        const std::size_t n = get_count(what, sizeof(T));
+        values.resize(n);
+        if (n) std::memcpy(values.data(), data_ + offset_, n * sizeof(T));
+        offset_ += n * sizeof(T);
     }
     std::vector<bool> get_bools(const char* what);
     std::vector<std::string> get_strings(const char* what);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "osmag/core/arena.hpp"
 #include "osmag/geometry/funnel.hpp"
 #include "osmag/geometry/site.hpp"
 
@@ -35,7 +36,8 @@ namespace osmag::geometry {
 /// one straight stretch of wall becomes one boundary edge. `valid()` is false for a ring
 /// that is not simple or has fewer than three vertices.
 /// Construction O(n log n) expected; queries as stated. Immutable after construction:
-/// const member functions may be called from several threads.
+/// const member functions may be called from several threads. The arrays share one
+/// block (a heap block of its own, or a piece of an arena's chunk), not one each.
 class ConvexCells {
 public:
     ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep);
@@ -46,7 +48,7 @@ public:
     bool valid() const noexcept;
     std::size_t cell_count() const noexcept;
     /// The vertices after dropping and inserting (counter-clockwise).
-    const std::vector<LocalPoint>& vertices() const noexcept;
+    ArrayView<LocalPoint> vertices() const noexcept;
     /// Vertex indices of cell `c`, counter-clockwise (a convex polygon).
     std::vector<std::uint32_t> cell(std::uint32_t c) const;
 
@@ -79,13 +81,24 @@ public:
     void save(BinaryWriter& out) const;
     /// Reads what save() wrote. The arrays are checked (sizes, vertex and cell indices, the
     /// dual tree's depths) so that no query on a corrupt file leaves them: ArchiveError.
+    /// They are kept in a block of `arena` (which the cells then keep alive) when one is
+    /// given, so that many areas' cells take a few huge pages; else in a block of their own.
     /// O(n log n).
-    static ConvexCells load(BinaryReader& in);
+    static ConvexCells load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena = nullptr);
+
+    /// Where the arrays are (convex_cells.cpp); public only for that file's helpers.
+    struct Layout;
 
 private:
     struct Impl;
-    std::unique_ptr<Impl> impl_;
     ConvexCells();
+    /// A copy of `im`'s arrays in one block (of `arena` when given); no cells unless im.valid.
+    ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena);
+    static std::size_t block_bytes(const Impl& im);
+    static const Layout* pack(const Impl& im, void* block);
+
+    const Layout* layout_;                 ///< never null (a shared empty one for no cells)
+    std::shared_ptr<const void> storage_;  ///< what holds *layout_: its own block or the arena
 };
 
 }  // namespace osmag::geometry
