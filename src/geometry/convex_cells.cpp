@@ -603,8 +603,8 @@ void ConvexCells::Impl::read(BinaryReader& in) {
     for (std::size_t c = 0; c < count; ++c) {
         const std::int32_t p = parent[c];
         const bool root_ok = c == 0 && p == -1 && depth[0] == 0;
-        const bool child_ok =
-            c > 0 && p >= 0 && static_cast<std::size_t>(p) < count && depth[c] == depth[static_cast<std::size_t>(p)] + 1;
+        const bool child_ok = c > 0 && p >= 0 && static_cast<std::size_t>(p) < count &&
+                              depth[c] == depth[static_cast<std::size_t>(p)] + 1;
         if (!root_ok && !child_ok) in.fail("cells do not form a tree");
     }
     sort_vertices();

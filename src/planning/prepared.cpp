@@ -212,7 +212,8 @@ void PlannerCore::save(BinaryWriter& out, const std::function<void()>& section_w
     for (const std::size_t n : {stats.leaf_areas, stats.usable_passages, stats.edges, stats.hierarchy_areas,
                                 stats.boundary_pairs, stats.cell_areas})
         out.put_size(n);
-    for (const double ms : {stats.costs_ms, stats.graph_ms, stats.hierarchy_ms, stats.cells_ms}) out.put(ms);
+    // No build times: two runs on one map give the same file (PlannerStats: a loaded
+    // planner's times are 0).
     out.end_section(opened);
     section_written();
 }
@@ -229,8 +230,6 @@ void PlannerCore::load_search(PreparedSections& in) {
     for (std::size_t* n : {&stats.leaf_areas, &stats.usable_passages, &stats.edges, &stats.hierarchy_areas,
                            &stats.boundary_pairs, &stats.cell_areas})
         *n = in.stats.get<std::uint64_t>("planner counts");
-    for (double* ms : {&stats.costs_ms, &stats.graph_ms, &stats.hierarchy_ms, &stats.cells_ms})
-        *ms = in.stats.get<double>("planner times");
     in.stats.expect_end();
 }
 

@@ -44,7 +44,8 @@ TEST_CASE("arena: blocks are aligned, disjoint and packed into chunks", "[core][
     CHECK(arena.bytes_used() == 16 + 16 + 16 + 32 + 112 + 4000 + 16);
     CHECK(arena.chunk_count() == 1);
     std::sort(blocks.begin(), blocks.end());
-    for (std::size_t k = 1; k < blocks.size(); ++k) CHECK(blocks[k - 1].first + blocks[k - 1].second <= blocks[k].first);
+    for (std::size_t k = 1; k < blocks.size(); ++k)
+        CHECK(blocks[k - 1].first + blocks[k - 1].second <= blocks[k].first);
     // The chunk starts on a 2 MiB boundary (so that its huge pages are whole).
     CHECK(blocks.front().first % (std::uintptr_t{1} << 21) == 0);
 }

@@ -256,7 +256,9 @@ TEST_CASE("convex cells read back into an arena answer as the ones cut", "[geome
             REQUIRE(from);
             REQUIRE(to);
             CHECK(b.locate(sites[i]) == from);
-            CHECK(b.shortest_path(sites[i], *from, sites[i + 1], *to) == a.shortest_path(sites[i], *from, sites[i + 1], *to));
+            const auto path = a.shortest_path(sites[i], *from, sites[i + 1], *to);
+            REQUIRE(path);
+            CHECK(b.shortest_path(sites[i], *from, sites[i + 1], *to) == path);
         }
         const auto v = a.vertices();
         CHECK(b.boundary_edge(v[0], v[1]).has_value());

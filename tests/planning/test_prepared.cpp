@@ -179,6 +179,25 @@ TEST_CASE("prepared planner: generated campus, every profile, update after load"
     }
 }
 
+TEST_CASE("prepared planner: preparing a map twice gives the same file", "[planning][prepared]") {
+    const std::string path = generated_map({2, 3, 3}, "twice.osm");
+    const auto map = model::Map::load(path);
+    const std::string first = test::temp_dir() + "/twice-1.osmagp", second = test::temp_dir() + "/twice-2.osmagp";
+    const planning::Planner built(map->graph, model_of("pedestrian"));
+    REQUIRE(built.stats().costs_ms > 0.0);
+    built.save_prepared(first, path, {});
+    planning::Planner(model::Map::load(path)->graph, model_of("pedestrian")).save_prepared(second, path, {});
+    const std::string bytes = file_bytes(first);
+    CHECK(bytes.size() > 1000);
+    CHECK(file_bytes(second) == bytes);
+    // A loaded planner computed nothing: its build times are 0, its counts the built one's.
+    const auto loaded = planning::Planner::load_prepared(first);
+    CHECK(loaded.planner->stats().costs_ms == 0.0);
+    CHECK(loaded.planner->stats().cells_ms == 0.0);
+    CHECK(loaded.planner->stats().edges == built.stats().edges);
+    CHECK(loaded.planner->stats().cell_areas == built.stats().cell_areas);
+}
+
 TEST_CASE("prepared planner: refusals name their kind", "[planning][prepared]") {
     const SmallPrepared small;
     const std::string bytes = file_bytes(small.path);

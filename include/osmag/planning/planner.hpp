@@ -189,6 +189,9 @@ struct PlannerStats {
     std::size_t hierarchy_areas = 0;     ///< non-leaf areas with a boundary table
     std::size_t boundary_pairs = 0;      ///< entries of those tables
     std::size_t cell_areas = 0;  ///< leaves cut into convex cells (joins and refinement)
+    /// The build's times; 0 in a planner loaded from a prepared file, which computed none
+    /// of it (the file does not record them, so that preparing a map twice gives the
+    /// same file).
     double costs_ms = 0.0, graph_ms = 0.0, hierarchy_ms = 0.0, cells_ms = 0.0;
     /// Of the last Planner::update: areas whose costs / cells were computed anew, the
     /// total time.

@@ -19,7 +19,7 @@
 namespace osmag::planning {
 
 /// The layout version this osmag writes and reads; any other is refused.
-inline constexpr std::uint32_t prepared_format_version = 2;  // 2: robots with a radius
+inline constexpr std::uint32_t prepared_format_version = 3;  // 2: robots with a radius; 3: no build times
 
 /// A file that cannot serve as this planner, and why.
 class PreparedError : public std::runtime_error {
