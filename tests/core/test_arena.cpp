@@ -1,6 +1,6 @@
 // The arena a loaded planner's per-area tables live in (core/arena.hpp): aligned,
 // disjoint blocks carved from 2 MiB-aligned chunks, large blocks on their own, objects
-// made through ArenaAllocator destroyed with their last owner while the arena lives on.
+// made through ArenaAllocator destroyed with their last owner, the arena with the last.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -51,17 +51,20 @@ TEST_CASE("arena: blocks are aligned, disjoint and packed into chunks", "[core][
 }
 
 TEST_CASE("arena: a block larger than a chunk gets its own, the current chunk goes on", "[core][arena]") {
-    MonotonicArena arena(1 << 12);
+    constexpr std::size_t chunk = std::size_t{1} << 21;
+    MonotonicArena arena(1);  // rounded up to one 2 MiB page
     auto* first = static_cast<char*>(arena.allocate(64));
-    void* big = arena.allocate(10000);
-    std::memset(big, 1, 10000);
+    void* big = arena.allocate(3 * chunk / 2);
+    std::memset(big, 1, 3 * chunk / 2);
+    CHECK(address(big) % chunk == 0);
     auto* next = static_cast<char*>(arena.allocate(64));
     CHECK(arena.chunk_count() == 2);
     CHECK(next == first + 64);  // still carved from the first chunk
     // A block that does not fit the rest of the chunk starts a new one.
-    arena.allocate(4000);
+    void* last = arena.allocate(chunk - 100);
+    std::memset(last, 2, chunk - 100);
     CHECK(arena.chunk_count() == 3);
-    CHECK(arena.bytes_used() == 64 + 10000 + 64 + 4000);
+    CHECK(arena.bytes_used() == 64 + 3 * chunk / 2 + 64 + (chunk - 96));
 }
 
 TEST_CASE("arena: objects made through its allocator die with their last owner", "[core][arena]") {

@@ -33,13 +33,16 @@ private:
     std::size_t size_ = 0;
 };
 
-/// Bump allocation from chunks of `chunk_bytes` (2 MiB-aligned, advised for huge pages:
-/// advise_huge_pages); a block larger than a chunk gets a chunk of its own. Nothing is
-/// freed before the arena. Not thread-safe: one writer at a time (a loader's thread).
+/// Bump allocation from chunks of `chunk_bytes` (mapped from the kernel on 2 MiB
+/// boundaries, advised for huge pages: advise_huge_pages; only what is written becomes
+/// resident); a block larger than a chunk gets a chunk of its own. Nothing is freed
+/// before the arena. Not thread-safe: one writer at a time (a loader's thread).
 class MonotonicArena {
 public:
     static constexpr std::size_t alignment = alignof(std::max_align_t);
-    explicit MonotonicArena(std::size_t chunk_bytes = std::size_t{8} << 20) : chunk_bytes_(chunk_bytes) {}
+    /// `chunk_bytes` is rounded up to whole 2 MiB pages.
+    explicit MonotonicArena(std::size_t chunk_bytes = std::size_t{8} << 20)
+        : chunk_bytes_((chunk_bytes + (std::size_t{1} << 21) - 1) >> 21 << 21) {}
     MonotonicArena(const MonotonicArena&) = delete;
     MonotonicArena& operator=(const MonotonicArena&) = delete;
 
@@ -51,8 +54,10 @@ public:
 
 private:
     struct ChunkDelete {
+        std::size_t bytes = 0;
         void operator()(std::byte* chunk) const noexcept;
     };
+    static std::byte* map_chunk(std::size_t bytes);
     std::size_t chunk_bytes_;
     std::vector<std::unique_ptr<std::byte, ChunkDelete>> chunks_;
     std::byte* next_ = nullptr;
