@@ -300,17 +300,9 @@ struct ConvexCells::Layout {
 
 namespace {
 
-using Layout = ConvexCells::Layout;
-static_assert(std::is_trivially_destructible_v<Layout>);
-
-constexpr std::size_t padded(std::size_t bytes) {
-    constexpr std::size_t a = MonotonicArena::alignment;
-    return (bytes + a - 1) / a * a;
-}
-
 template <class T>
 std::size_t padded_bytes(const std::vector<T>& values) {
-    return padded(values.size() * sizeof(T));
+    return MonotonicArena::round_up(values.size() * sizeof(T));
 }
 
 template <class T>
@@ -321,23 +313,24 @@ ArrayView<T> place(std::byte*& at, const std::vector<T>& values) {
     return view;
 }
 
-const Layout& no_cells() {
-    static const Layout empty;
-    return empty;
-}
-
 }  // namespace
 
+const ConvexCells::Layout* ConvexCells::no_cells() {
+    static const Layout empty;
+    return &empty;
+}
+
 std::size_t ConvexCells::block_bytes(const Impl& im) {
-    return padded(sizeof(Layout)) + padded_bytes(im.vertices) + padded_bytes(im.cell_begin) +
+    return MonotonicArena::round_up(sizeof(Layout)) + padded_bytes(im.vertices) + padded_bytes(im.cell_begin) +
            padded_bytes(im.cell_vertices) + padded_bytes(im.boxes) + padded_bytes(im.parent) +
            padded_bytes(im.depth) + padded_bytes(im.parent_edge) + padded_bytes(im.edge_cell) +
            padded_bytes(im.sorted);
 }
 
 const ConvexCells::Layout* ConvexCells::pack(const Impl& im, void* block) {
+    static_assert(std::is_trivially_destructible_v<Layout>, "the block is freed as raw memory");
     auto* layout = new (block) Layout;
-    auto* at = static_cast<std::byte*>(block) + padded(sizeof(Layout));
+    auto* at = static_cast<std::byte*>(block) + MonotonicArena::round_up(sizeof(Layout));
     layout->valid = im.valid;
     layout->vertices = place(at, im.vertices);
     layout->cell_begin = place(at, im.cell_begin);
@@ -351,7 +344,7 @@ const ConvexCells::Layout* ConvexCells::pack(const Impl& im, void* block) {
     return layout;
 }
 
-ConvexCells::ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena) : layout_(&no_cells()) {
+ConvexCells::ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena) : layout_(no_cells()) {
     if (!im.valid) return;
     const std::size_t bytes = block_bytes(im);
     if (arena) {
@@ -447,18 +440,18 @@ bool ConvexCells::Impl::build_dual_tree(const HalfEdges& h, const std::vector<bo
 }
 
 ConvexCells::ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep)
-    : layout_(&no_cells()) {
+    : layout_(no_cells()) {
     Impl im;
     im.build(ring, keep);
     if (im.valid) *this = ConvexCells(im, nullptr);
 }
-ConvexCells::ConvexCells() : layout_(&no_cells()) {}
+ConvexCells::ConvexCells() : layout_(no_cells()) {}
 ConvexCells::~ConvexCells() = default;
 ConvexCells::ConvexCells(ConvexCells&& other) noexcept
-    : layout_(std::exchange(other.layout_, &no_cells())), storage_(std::move(other.storage_)) {}
+    : layout_(std::exchange(other.layout_, no_cells())), storage_(std::move(other.storage_)) {}
 ConvexCells& ConvexCells::operator=(ConvexCells&& other) noexcept {
     if (this != &other) {
-        layout_ = std::exchange(other.layout_, &no_cells());
+        layout_ = std::exchange(other.layout_, no_cells());
         storage_ = std::move(other.storage_);
     }
     return *this;

@@ -1,7 +1,7 @@
 // Memory for many small blocks that are written once and freed together: a loaded
 // planner's per-area tables. One allocation per block would cost a heap block each and,
-// on virtual machines, a page fault per fresh 4 KiB page (about 9 µs on this project's
-// CI machines); an arena carves them from a few chunks advised for 2 MiB pages.
+// on virtual machines, a page fault per fresh 4 KiB page (5–9 µs on this project's CI
+// machines); an arena carves them from a few chunks advised for 2 MiB pages.
 #pragma once
 
 #include <cstddef>
@@ -40,9 +40,14 @@ private:
 class MonotonicArena {
 public:
     static constexpr std::size_t alignment = alignof(std::max_align_t);
+    static constexpr std::size_t huge_page = std::size_t{1} << 21;
+    /// `bytes` rounded up to a multiple of `unit` (a power of two).
+    static constexpr std::size_t round_up(std::size_t bytes, std::size_t unit = alignment) noexcept {
+        return (bytes + unit - 1) & ~(unit - 1);
+    }
     /// `chunk_bytes` is rounded up to whole 2 MiB pages.
     explicit MonotonicArena(std::size_t chunk_bytes = std::size_t{8} << 20)
-        : chunk_bytes_((chunk_bytes + (std::size_t{1} << 21) - 1) >> 21 << 21) {}
+        : chunk_bytes_(round_up(chunk_bytes, huge_page)) {}
     MonotonicArena(const MonotonicArena&) = delete;
     MonotonicArena& operator=(const MonotonicArena&) = delete;
 
@@ -58,6 +63,7 @@ private:
         void operator()(std::byte* chunk) const noexcept;
     };
     static std::byte* map_chunk(std::size_t bytes);
+    std::byte* add_chunk(std::size_t bytes);
     std::size_t chunk_bytes_;
     std::vector<std::unique_ptr<std::byte, ChunkDelete>> chunks_;
     std::byte* next_ = nullptr;

@@ -86,12 +86,11 @@ public:
     /// O(n log n).
     static ConvexCells load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena = nullptr);
 
-    /// Where the arrays are (convex_cells.cpp); public only for that file's helpers.
-    struct Layout;
-
 private:
-    struct Impl;
+    struct Impl;    ///< the arrays while they are cut or read
+    struct Layout;  ///< where queries read them: views into one block
     ConvexCells();
+    static const Layout* no_cells();  ///< the cells of an invalid ring
     /// A copy of `im`'s arrays in one block (of `arena` when given); no cells unless im.valid.
     ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena);
     static std::size_t block_bytes(const Impl& im);
