@@ -81,12 +81,10 @@ std::optional<Diagnostic> PassageGraph::passage_problem(const model::Passage& p)
             .about(p.ref().str())
             .in(graph->document().source_name, p.line);
     };
-    std::vector<AreaIndex> sides;
-    for (const auto* r : {&p.from, &p.to})
-        if (r->resolved()) sides.push_back(r->target);
-    if (sides.size() < 2)
+    // Called for every passage on each load: no heap block for the two sides.
+    if (!p.from.resolved() || !p.to.resolved())
         return warn("plan.passage_dead_end", "passage " + p.ref().str() + " names no area at one end; it is a dead end");
-    for (AreaIndex a : sides) {
+    for (AreaIndex a : {p.from.target, p.to.target}) {
         const auto* t = table[a];
         if (!t)
             return warn("plan.passage_to_non_leaf", "passage " + p.ref().str() + " leads into " +

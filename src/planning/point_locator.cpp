@@ -89,7 +89,7 @@ PointLocator::LevelIndex PointLocator::make_index(const std::vector<AreaIndex>& 
     LevelIndex index;
     index.members = members;
     for (AreaIndex a : members) {
-        const auto box = geometry::bounding_box(graph_->area(a).polygon);
+        const auto& box = area_box_[a];
         if (index.box.empty()) index.box = box;
         index.box.min_x = std::min(index.box.min_x, box.min_x);
         index.box.min_y = std::min(index.box.min_y, box.min_y);
@@ -104,13 +104,19 @@ PointLocator::LevelIndex PointLocator::make_index(const std::vector<AreaIndex>& 
     index.columns = std::min<std::size_t>(static_cast<std::size_t>(w / index.cell) + 1, 4096);
     index.rows = std::min<std::size_t>(static_cast<std::size_t>(h / index.cell) + 1, 4096);
     index.cell = std::max(w / static_cast<double>(index.columns), h / static_cast<double>(index.rows)) * (1 + 1e-12);
-    index.cells.assign(index.columns * index.rows, {});
-    for (AreaIndex a : members) {
-        const auto box = geometry::bounding_box(graph_->area(a).polygon);
+    // Two passes over the members' cells: count, then place (members stay in order).
+    const auto for_each_cell = [&](AreaIndex a, auto&& visit) {
+        const auto& box = area_box_[a];
         for (std::size_t r = index.clamp_row(box.min_y); r <= index.clamp_row(box.max_y); ++r)
             for (std::size_t c = index.clamp_column(box.min_x); c <= index.clamp_column(box.max_x); ++c)
-                index.cells[r * index.columns + c].push_back(a);
-    }
+                visit(r * index.columns + c);
+    };
+    index.cell_begin.assign(index.columns * index.rows + 1, 0);
+    for (AreaIndex a : members) for_each_cell(a, [&](std::size_t k) { ++index.cell_begin[k + 1]; });
+    for (std::size_t k = 1; k < index.cell_begin.size(); ++k) index.cell_begin[k] += index.cell_begin[k - 1];
+    index.cell_members.resize(index.cell_begin.back());
+    std::vector<std::size_t> next(index.cell_begin.begin(), index.cell_begin.end() - 1);
+    for (AreaIndex a : members) for_each_cell(a, [&](std::size_t k) { index.cell_members[next[k]++] = a; });
     return index;
 }
 
@@ -132,8 +138,7 @@ LocatedPoint PointLocator::locate(const PlacePoint& point, double snap_distance_
 void PointLocator::find_containing(const LevelIndex& index, LocalPoint p, double& best_size,
                                    LocatedPoint& result) const {
     if (index.members.empty() || outside_box(index.box, p)) return;
-    const auto& cell = index.cells[index.clamp_row(p.y) * index.columns + index.clamp_column(p.x)];
-    for (AreaIndex a : cell) {
+    for (AreaIndex a : index.in_cell(index.clamp_row(p.y), index.clamp_column(p.x))) {
         const auto& area = graph_->area(a);
         if (outside_box(area_box_[a], p)) continue;
         const auto side = geometry::locate(area.polygon, p);
@@ -154,7 +159,7 @@ void PointLocator::gather_near(const LevelIndex& index, LocalPoint p, double tol
     if (index.members.empty() || outside_box(index.box, p, tolerance)) return;
     for (std::size_t r = index.clamp_row(p.y - tolerance); r <= index.clamp_row(p.y + tolerance); ++r)
         for (std::size_t c = index.clamp_column(p.x - tolerance); c <= index.clamp_column(p.x + tolerance); ++c)
-            for (AreaIndex a : index.cells[r * index.columns + c]) {
+            for (AreaIndex a : index.in_cell(r, c)) {
                 const double d = geometry::distance_to_boundary(graph_->area(a).polygon, p);
                 if (d <= tolerance) near.push_back({d, a});
             }

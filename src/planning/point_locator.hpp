@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
 
+#include "osmag/core/arena.hpp"
 #include "osmag/geometry/polygon.hpp"
 #include "passage_graph.hpp"
 
@@ -26,11 +28,18 @@ private:
         geometry::Box box;
         double cell = 1.0;
         std::size_t columns = 1, rows = 1;
-        std::vector<std::vector<AreaIndex>> cells;
+        /// The grid's cells in one array (row-major): cell k holds
+        /// cell_members[cell_begin[k], cell_begin[k + 1]), not a heap block per cell.
+        std::vector<std::size_t> cell_begin;
+        std::vector<AreaIndex> cell_members;
         std::vector<AreaIndex> members;
 
         std::size_t clamp_column(double x) const;
         std::size_t clamp_row(double y) const;
+        ArrayView<AreaIndex> in_cell(std::size_t row, std::size_t column) const noexcept {
+            const std::size_t k = row * columns + column;
+            return {cell_members.data() + cell_begin[k], cell_begin[k + 1] - cell_begin[k]};
+        }
     };
     LevelIndex make_index(const std::vector<AreaIndex>& members) const;
     /// The smallest leaf of `index` holding p (then the lowest way id) into `result`.
