@@ -379,6 +379,7 @@ class Planner:
         refine: bool = True,
         snap_distance_m: float = 1e-4,
         check_source: bool = True,
+        huge_pages: bool = False,
     ) -> Planner:
         """A planner from a prepared file; its map holds the graph and the ways' tags only."""
     def _plan_loop(self, start: Place, goal: Place, repeats: int) -> float: ...

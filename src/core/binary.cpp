@@ -10,10 +10,18 @@
 
 namespace osmag {
 
+namespace {
+thread_local bool huge_page_advice = false;
+}  // namespace
+
+HugePageAdvice::HugePageAdvice(bool on) noexcept : previous_(huge_page_advice) { huge_page_advice = on; }
+HugePageAdvice::~HugePageAdvice() { huge_page_advice = previous_; }
+bool HugePageAdvice::enabled() noexcept { return huge_page_advice; }
+
 void advise_huge_pages(const void* data, std::size_t bytes) noexcept {
 #ifdef MADV_HUGEPAGE
     constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
-    if (!data || bytes < 2 * huge) return;
+    if (!huge_page_advice || !data || bytes < 2 * huge) return;
     const auto begin = reinterpret_cast<std::uintptr_t>(data);
     const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + bytes) & ~(huge - 1);
     // Advice only: where the kernel has no huge pages, or THP is off, nothing changes.

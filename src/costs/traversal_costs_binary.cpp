@@ -159,7 +159,7 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     reserve_huge(next.areas, count);
     next.results.reserve(count);
     next.slot_of_area.assign(graph.areas().size(), Impl::no_slot);
-    // The results (not the public views) share one arena: a few huge pages, not a heap
+    // The results (not the public views) share one arena: a few chunks, not a heap
     // block per area.
     const auto arena = std::make_shared<MonotonicArena>();
     for (std::size_t k = 0; k < count; ++k) {

@@ -218,12 +218,15 @@ void PlannerCore::save(BinaryWriter& out, const std::function<void()>& section_w
     section_written();
 }
 
-void PlannerCore::load_search(PreparedSections& in) {
+void PlannerCore::load_costs(PreparedSections& in) {
     costs.load(in.costs, *graph);
     // As build() computes them for this profile: an update() recomputes with these options.
     if (costs.options().radius != model->radius_m() || costs.options().store_paths_max_passages != stored_paths())
         in.costs.fail("cost tables computed for another robot radius than the profile's");
     passages.prepare(*graph, costs, *model);
+}
+
+void PlannerCore::load_search(PreparedSections& in) {
     passages.load(in.passages);
     landmarks.load(in.landmarks, passages);
     hierarchy.load(in.hierarchy, passages);
@@ -235,7 +238,6 @@ void PlannerCore::load_search(PreparedSections& in) {
 
 void PlannerCore::finish_load(const PreparedSections& in) {
     cells.check(in.cells, passages);
-    locator.build(passages);
     diagnostics = passages.report_passages();
 }
 

@@ -80,6 +80,9 @@ namespace {
 
 using Kind = PreparedError::Kind;
 
+/// From this many areas the point index is built beside the search tables (PreparedLoader).
+constexpr std::size_t locate_beside_areas = 10000;
+
 template <class T>
 T read_at(const char* data, std::size_t offset) {
     T value;
@@ -224,11 +227,13 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
 }
 
 // The graph and the search tables are read on this thread; beside them, on a second one,
-// the checksums (the payload's, the source map's), the document's ways and the cells.
-// Every section is checked on its own (bounds, indices), so reading before the checksum
-// is known is safe; a checksum mismatch is reported in preference to what it caused.
+// the checksums (the payload's, the source map's), the document's ways, the cells, and,
+// once this thread has the cost tables, the point index. Every section is checked on its
+// own (bounds, indices), so reading before the checksum is known is safe; a checksum
+// mismatch is reported in preference to what it caused.
 PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& path,
                                      const LoadPreparedOptions& options) {
+    const HugePageAdvice advice(options.huge_pages);
     BinaryReader payload = payload_reader(path, file);
     PreparedPlanner out;
     out.info = parse_info(file, payload);
@@ -253,7 +258,13 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     } catch (...) {
         rethrow_prepared(std::current_exception(), path);
     }
-    auto side = std::async(std::launch::async, [&] {
+    // Set once on every path, so the side never waits forever: true when the tables are
+    // read and the map is large enough for the point index to be worth a hand-over (on a
+    // small map the wait costs more than the index: 0.1 ms on the real map's 0.8 ms).
+    std::promise<bool> locate_beside;
+    bool located_beside = false;
+    auto side = std::async(std::launch::async, [&, tables = locate_beside.get_future()]() mutable {
+        const HugePageAdvice side_advice(options.huge_pages);
         const char* payload_bytes = file.data() + prepared_prefix_size;
         if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
             throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
@@ -262,16 +273,24 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
         file.release(*document);
         core.cells.read(sections->cells);
         file.release(sections->cells);
+        if (tables.get()) core.locator.build(core.passages);
     });
     std::exception_ptr failed;
     try {
         out.map->graph = model::AreaGraph::load(*graph, out.map->document);
         file.release(*graph);
-        core.load_search(*sections);
+        core.load_costs(*sections);
         file.release(sections->costs);
+        located_beside = out.map->graph.areas().size() >= locate_beside_areas;
+        locate_beside.set_value(located_beside);
+        core.load_search(*sections);
         file.release(sections->passages);
     } catch (...) {
         failed = std::current_exception();
+        try {
+            locate_beside.set_value(false);
+        } catch (const std::future_error&) {  // already set: load_search failed
+        }
     }
     try {
         side.get();
@@ -282,6 +301,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     check_request(path, out.info, options);
     if (failed) rethrow_prepared(failed, path);
     try {
+        if (!located_beside) core.locator.build(core.passages);
         core.finish_load(*sections);
     } catch (...) {
         rethrow_prepared(std::current_exception(), path);

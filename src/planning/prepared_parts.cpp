@@ -167,7 +167,7 @@ void AreaCells::read(BinaryReader& in) {
     tables_.resize(na);
     crossing_cell_.assign(na, {});
     sources_.assign(na, nullptr);
-    // Every area's cells in one arena: a few huge pages instead of a heap block per array.
+    // Every area's cells in one arena: a few chunks instead of a heap block per array.
     const auto arena = std::make_shared<MonotonicArena>();
     for (std::size_t a = 0; a < na; ++a) {
         if (in.get_bool("cells")) tables_[a] = geometry::ConvexCells::load(in, arena);

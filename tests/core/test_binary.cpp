@@ -1,6 +1,6 @@
 // The binary archive's reader and writer (core/binary.hpp): values come back as written,
 // sections bound their readers, a short input is an ArchiveError; large tables are
-// advised for huge pages before they are first written.
+// advised for huge pages before they are first written when a HugePageAdvice scope asks.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "osmag/core/binary.hpp"
@@ -72,27 +73,54 @@ TEST_CASE("binary archive: what is written is read back", "[core][binary]") {
     CHECK_THROWS_AS(counts.get_vector<double>("values"), ArchiveError);
 }
 
-TEST_CASE("binary archive: large tables are read into huge-page advised memory", "[core][binary]") {
+TEST_CASE("binary archive: huge-page advice is asked for per thread, in nested scopes", "[core][binary]") {
+    CHECK_FALSE(osmag::HugePageAdvice::enabled());
+    {
+        const osmag::HugePageAdvice on(true);
+        CHECK(osmag::HugePageAdvice::enabled());
+        {
+            const osmag::HugePageAdvice off(false);
+            CHECK_FALSE(osmag::HugePageAdvice::enabled());
+        }
+        CHECK(osmag::HugePageAdvice::enabled());
+        bool elsewhere = true;
+        std::thread([&] { elsewhere = osmag::HugePageAdvice::enabled(); }).join();
+        CHECK_FALSE(elsewhere);
+    }
+    CHECK_FALSE(osmag::HugePageAdvice::enabled());
+}
+
+TEST_CASE("binary archive: large tables are read into huge-page advised memory when asked", "[core][binary]") {
     // 6 MiB of doubles: the block holds at least one whole 2 MiB page.
     const std::vector<double> values(6u << 17, 0.25);
     BinaryWriter out;
     out.put_vector(values);
-    BinaryReader in(out.bytes().data(), out.bytes().size(), "big");
-    const auto read = in.get_vector<double>("values");
-    CHECK(read == values);
+    const auto read_table = [&](bool huge) {
+        const osmag::HugePageAdvice advice(huge);
+        BinaryReader in(out.bytes().data(), out.bytes().size(), "big");
+        return in.get_vector<double>("values");
+    };
+    const auto plain = read_table(false), advised = read_table(true);
+    CHECK(plain == values);
+    CHECK(advised == values);
     // Small blocks and null pointers are left alone.
+    const osmag::HugePageAdvice advice(true);
     osmag::advise_huge_pages(nullptr, 1u << 30);
     std::vector<int> small;
     osmag::reserve_huge(small, 100);
     CHECK(small.capacity() >= 100);
     CHECK(small.empty());
     if (!transparent_huge_pages_available()) OSMAG_SKIP_TEST("transparent huge pages are off on this machine");
-    // The mapping that holds the table's first whole 2 MiB page is marked for huge pages.
-    const auto begin = reinterpret_cast<std::uintptr_t>(read.data());
-    const std::uintptr_t huge = std::uintptr_t{1} << 21, first = (begin + huge - 1) & ~(huge - 1);
-    const std::string flags = vm_flags_at(reinterpret_cast<const void*>(first));
-    INFO(flags);
-    CHECK(flags.find(" hg") != std::string::npos);
+    // The mapping that holds the table's first whole 2 MiB page is marked for huge pages
+    // when the read asked for it, and only then.
+    const auto flags_of = [](const std::vector<double>& table) {
+        const auto begin = reinterpret_cast<std::uintptr_t>(table.data());
+        const std::uintptr_t huge = std::uintptr_t{1} << 21, first = (begin + huge - 1) & ~(huge - 1);
+        return vm_flags_at(reinterpret_cast<const void*>(first));
+    };
+    INFO(flags_of(advised) + " / " + flags_of(plain));
+    CHECK(flags_of(advised).find(" hg") != std::string::npos);
+    CHECK(flags_of(plain).find(" hg") == std::string::npos);
 }
 
 TEST_CASE("binary: a checksum taken in pieces equals the one of the whole", "[core][binary]") {

@@ -133,6 +133,9 @@ TEST_CASE("prepared planner: the real map loads back query for query", "[plannin
     CHECK(loaded.planner->diagnostics().count("plan.passage_dead_end") == 56);
     CHECK(loaded.planner->diagnostics().count("plan.passage_unusable") == 4);
     check_same_planner(built, *loaded.planner, 150);
+    // Loaded into huge pages (LoadPreparedOptions::huge_pages), the same planner.
+    options.huge_pages = true;
+    check_same_planner(built, *planning::Planner::load_prepared(file, options).planner, 150);
     // Every area's free-space outline (the ring the cells are cut from) comes back.
     std::size_t outlines = 0;
     for (const auto& c : built.costs().areas()) {

@@ -263,6 +263,8 @@ def test_prepared_planner_answers_as_the_one_saved(tmp_path, campus):
     assert b.cost == a.cost and b.length_m == a.length_m
     assert np.array_equal(a.path, b.path)
     assert [x.name for x in b.areas] == [x.name for x in a.areas]
+    huge = osmag.Planner.load_prepared(path, huge_pages=True).plan((2, 2, 1), (58, 10, 2))
+    assert huge.cost == a.cost and np.array_equal(huge.path, a.path)
     unrefined = osmag.Planner.load_prepared(path, refine=False).plan((2, 2, 1), (58, 10, 2))
     assert unrefined.refinement == "none"
 

@@ -76,10 +76,16 @@ void BM_LoadPreparedGeneratedGrid(benchmark::State& state) {
     int status = 0;
     if (child < 0 || ::waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         return state.SkipWithError("preparing the grid failed");
+    // OSMAG_BENCH_HUGE_PAGES=1: LoadPreparedOptions::huge_pages (one run per process, as
+    // for the default: the second load would reuse the first one's freed memory).
+    osmag::planning::LoadPreparedOptions load_options;
+    const char* huge = std::getenv("OSMAG_BENCH_HUGE_PAGES");
+    load_options.huge_pages = huge && std::string(huge) == "1";
+    state.counters["huge_pages"] = load_options.huge_pages ? 1 : 0;
     double load_ms = 0, check_ms = 0, route_ms = 0;
     for (auto _ : state) {
         auto t0 = std::chrono::steady_clock::now();
-        const auto prepared = Planner::load_prepared(path);
+        const auto prepared = Planner::load_prepared(path, load_options);
         load_ms = ms_since(t0);
         t0 = std::chrono::steady_clock::now();
         benchmark::DoNotOptimize(osmag::file_checksum(grid));

@@ -34,7 +34,7 @@ private:
 };
 
 /// Bump allocation from chunks of `chunk_bytes` (mapped from the kernel on 2 MiB
-/// boundaries, advised for huge pages: advise_huge_pages; only what is written becomes
+/// boundaries, advised for huge pages under a HugePageAdvice scope; only what is written becomes
 /// resident); a block larger than a chunk gets a chunk of its own. Nothing is freed
 /// before the arena. Not thread-safe: one writer at a time (a loader's thread).
 class MonotonicArena {

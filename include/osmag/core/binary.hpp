@@ -21,10 +21,27 @@
 namespace osmag {
 
 /// Asks the kernel to back the 2 MiB-aligned pages inside [data, data + bytes) with huge
-/// pages (madvise MADV_HUGEPAGE) before they are first written. For blocks of 4 MiB or
-/// more, else nothing. First touches of 4 KiB pages dominate filling large tables on
-/// virtual machines; with THP in `madvise` mode only advised memory gets huge pages.
+/// pages (madvise MADV_HUGEPAGE) before they are first written, when a HugePageAdvice
+/// scope on this thread asks for it. For blocks of 4 MiB or more, else nothing. With THP
+/// in `madvise` mode (Debian's default) only advised memory gets huge pages.
 void advise_huge_pages(const void* data, std::size_t bytes) noexcept;
+
+/// Whether advise_huge_pages advises, on this thread, while the scope lives (scopes
+/// nest; off outside any). Off by default because a huge page is a gamble on a virtual
+/// machine whose host takes free memory back (free page reporting, as Firecracker's):
+/// there the first touch of a 2 MiB page cost 0.05 ms/MB when the host still backed it,
+/// 1–2.4 ms/MB when it did not, against a steady 0.37 ms/MB for 4 KiB pages.
+class HugePageAdvice {
+public:
+    explicit HugePageAdvice(bool on) noexcept;
+    ~HugePageAdvice();
+    HugePageAdvice(const HugePageAdvice&) = delete;
+    HugePageAdvice& operator=(const HugePageAdvice&) = delete;
+    static bool enabled() noexcept;
+
+private:
+    bool previous_;
+};
 
 /// `values.reserve(n)`, the new block advised for huge pages (advise_huge_pages): for
 /// the large tables a loader fills.

@@ -82,7 +82,7 @@ public:
     /// Reads what save() wrote. The arrays are checked (sizes, vertex and cell indices, the
     /// dual tree's depths) so that no query on a corrupt file leaves them: ArchiveError.
     /// They are kept in a block of `arena` (which the cells then keep alive) when one is
-    /// given, so that many areas' cells take a few huge pages; else in a block of their own.
+    /// given, so that many areas' cells share a few chunks; else in a block of their own.
     /// O(n log n).
     static ConvexCells load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena = nullptr);
 

@@ -81,6 +81,12 @@ struct LoadPreparedOptions {
     std::optional<PlannerOptions> query_options;
     /// false skips the payload checksum: only for fuzzing the structure checks behind it.
     bool verify_checksum = true;
+    /// Back the large loaded tables with 2 MiB pages (HugePageAdvice): fewer, larger page
+    /// faults. Measured on a VM whose host takes free memory back (free page reporting),
+    /// the 100,240-area campus loaded in 185–223 ms while the host still backed the pages
+    /// and in 335–608 ms when it did not, against a steady 251–281 ms without; so it is
+    /// off unless asked for (a machine whose free memory stays backed gains).
+    bool huge_pages = false;
 };
 
 /// A loaded prepared planner and what it plans on. The map's document holds only the ways
