@@ -260,7 +260,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     }
     // Set once on every path, so the side never waits forever: true when the tables are
     // read and the map is large enough for the point index to be worth a hand-over (on a
-    // small map the wait costs more than the index: 0.1 ms on the real map's 0.8 ms).
+    // small map the hand-over costs more than the index: about 0.1 ms of the real map's 0.8).
     std::promise<bool> locate_beside;
     bool located_beside = false;
     auto side = std::async(std::launch::async, [&, tables = locate_beside.get_future()]() mutable {

@@ -7,10 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <vector>
 
 #include "bench_support.hpp"
 #include "osmag/core/binary.hpp"
@@ -57,6 +60,51 @@ void BM_LoadPreparedRealMap(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(Planner::load_prepared(path, options).planner.get());
 }
 BENCHMARK(BM_LoadPreparedRealMap)->Arg(0)->Arg(1)->ArgName("check")->Unit(benchmark::kMillisecond);
+
+/// Planner::load_prepared of the real map as a program that starts, loads once and plans
+/// does it: each load in a child process forked from this one before it allocated
+/// anything large (the loop above reuses the memory its previous load freed). Counters:
+/// the children's fastest, median and slowest load, in ms (the time per iteration is the
+/// fork's and the child's exit's too).
+void BM_LoadPreparedRealMapFresh(benchmark::State& state) {
+    const std::string source = osmag::bench::real_map_path();
+    if (source.empty() || !fs::exists(source)) return state.SkipWithError("the real map is not there");
+    const std::string path = prepared_path("real-fresh");
+    const auto in_child = [](const std::function<int()>& work) {
+        const pid_t child = ::fork();
+        if (child == 0) ::_exit(work());
+        int status = 0;
+        return child > 0 && ::waitpid(child, &status, 0) == child && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    if (in_child([&] {
+            const auto map = osmag::model::Map::load(source);
+            Planner(map->graph, pedestrian()).save_prepared(path, source, {}, true);
+            return 0;
+        }) != 0)
+        return state.SkipWithError("preparing the real map failed");
+    std::vector<double> loads;
+    for (auto _ : state) {
+        int pipe_ends[2];
+        if (::pipe(pipe_ends) != 0) return state.SkipWithError("no pipe");
+        const int status = in_child([&] {
+            const auto t0 = std::chrono::steady_clock::now();
+            const auto prepared = Planner::load_prepared(path);
+            const double ms = ms_since(t0);
+            return ::write(pipe_ends[1], &ms, sizeof ms) == sizeof ms ? 0 : 1;
+        });
+        ::close(pipe_ends[1]);  // so that a child that wrote nothing reads as the end
+        double ms = -1;
+        const bool read = ::read(pipe_ends[0], &ms, sizeof ms) == sizeof ms;
+        ::close(pipe_ends[0]);
+        if (status != 0 || !read) return state.SkipWithError("a loading child failed");
+        loads.push_back(ms);
+    }
+    std::sort(loads.begin(), loads.end());
+    state.counters["load_min_ms"] = loads.front();
+    state.counters["load_median_ms"] = loads[loads.size() / 2];
+    state.counters["load_max_ms"] = loads.back();
+}
+BENCHMARK(BM_LoadPreparedRealMapFresh)->Unit(benchmark::kMillisecond)->Iterations(30);
 
 /// The map of $OSMAG_BENCH_GRID prepared (once, untimed), then loaded: load_ms without the
 /// source check, check_ms the source map's checksum (which load_prepared runs beside the
