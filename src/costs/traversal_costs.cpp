@@ -87,6 +87,16 @@ std::vector<PassageIndex> unique_passages(const model::Area& area) {
     return result;
 }
 
+bool is_unique_passages(const std::vector<PassageIndex>& passages, const model::Area& area) noexcept {
+    std::size_t matched = 0;
+    for (auto p = area.passages.begin(); p != area.passages.end(); ++p) {
+        if (std::find(area.passages.begin(), p, *p) != p) continue;  // seen before
+        if (matched == passages.size() || passages[matched] != *p) return false;
+        ++matched;
+    }
+    return matched == passages.size();
+}
+
 
 namespace {
 

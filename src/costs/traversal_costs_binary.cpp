@@ -43,7 +43,7 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
     c.area = in.get_index(areas, "cost table area");
     c.passages = in.get_vector<PassageIndex>("cost table passages");
     in.check_indices(c.passages, static_cast<std::uint32_t>(graph.passages().size()), "cost table passage");
-    if (c.passages != unique_passages(graph.area(c.area))) in.fail("cost table passages differ from the area's");
+    if (!is_unique_passages(c.passages, graph.area(c.area))) in.fail("cost table passages differ from the area's");
     c.crossing_points = in.get_vector<LocalPoint>("crossing points");
     c.crossing_sites = in.get_vector<Site>("crossing sites");
     c.passage_status = in.get_strings("passage status");

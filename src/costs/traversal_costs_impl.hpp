@@ -128,5 +128,8 @@ struct TraversalCosts::Impl {
 
 /// The passages of `area`, each once, in model order.
 std::vector<PassageIndex> unique_passages(const model::Area& area);
+/// Whether `passages` equals unique_passages(area), without building it (a load checks
+/// every table).
+bool is_unique_passages(const std::vector<PassageIndex>& passages, const model::Area& area) noexcept;
 
 }  // namespace osmag::costs

@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
+#include "osmag/core/binary.hpp"
 #include "osmag/costs/grid_check.hpp"
 #include "osmag/costs/traversal_costs.hpp"
 #include "osmag/io/reader.hpp"
@@ -354,4 +357,44 @@ TEST_CASE("Real map: areas above store_paths_max_passages keep costs only, paths
     CHECK(without == 25);  // areas with more than 4 passages
     CHECK(pairs_checked == 4218);  // Σ n² = Σ n (568) + 2 · 1825 pairs
     CHECK_THROWS_AS(lean.path(lean.areas().front().area, 99, 0), std::out_of_range);
+}
+
+TEST_CASE("Cost tables read back refuse passages that are not their area's, each once", "[costs][prepared]") {
+    const auto map = load(test::fixture("costs/rooms.osm"));
+    const auto& graph = map->graph;
+    TraversalCosts tc;
+    tc.compute(graph);
+    BinaryWriter out;
+    tc.save(out);
+    // The first table: after radius, snap distance, stored paths (8 bytes each) and the
+    // table count (4), its area (4), then its passages' count (4) and indices (4 each).
+    const std::size_t area_at = 28, count_at = 32, first_at = 36;
+    std::uint32_t area = 0, count = 0;
+    std::memcpy(&area, out.bytes().data() + area_at, 4);
+    std::memcpy(&count, out.bytes().data() + count_at, 4);
+    const auto& expected = tc.of(area).passages;
+    REQUIRE(count == expected.size());
+    REQUIRE(count >= 2);
+    const auto read_back = [&](const std::string& bytes) {
+        TraversalCosts loaded;
+        BinaryReader in(bytes.data(), bytes.size(), "costs");
+        loaded.load(in, graph);
+        return loaded.of(area).passages;
+    };
+    CHECK(read_back(out.bytes()) == expected);
+    const auto patched = [&](std::vector<std::pair<std::size_t, std::uint32_t>> changes) {
+        std::string bytes = out.bytes();
+        for (const auto& [k, passage] : changes) std::memcpy(&bytes[first_at + 4 * k], &passage, 4);
+        return bytes;
+    };
+    const auto refused = Catch::Matchers::Contains("cost table passages differ from the area's");
+    // The same passage twice, the area's passages out of order, a passage of another area.
+    CHECK_THROWS_WITH(read_back(patched({{1, expected[0]}})), refused);
+    CHECK_THROWS_WITH(read_back(patched({{0, expected[1]}, {1, expected[0]}})), refused);
+    std::uint32_t elsewhere = 0;
+    while (std::find(graph.area(area).passages.begin(), graph.area(area).passages.end(), elsewhere) !=
+           graph.area(area).passages.end())
+        ++elsewhere;
+    REQUIRE(elsewhere < graph.passages().size());
+    CHECK_THROWS_WITH(read_back(patched({{count - 1, elsewhere}})), refused);
 }
