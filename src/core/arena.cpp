@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <new>
 
@@ -10,11 +11,15 @@
 namespace osmag {
 
 void MonotonicArena::ChunkDelete::operator()(std::byte* chunk) const noexcept {
-    if (chunk) ::munmap(chunk, bytes);
+    if (!chunk) return;
+    if (mapped)
+        ::munmap(chunk, bytes);
+    else
+        ::operator delete(chunk);
 }
 
-// Chunks come from the kernel, not the allocator: only the pages written become resident,
-// whatever the process's malloc does with large aligned requests.
+// Chunks of 2 MiB or more come from the kernel, not the allocator: only the pages written
+// become resident, whatever the process's malloc does with large aligned requests.
 std::byte* MonotonicArena::map_chunk(std::size_t bytes) {
     // Reserve a huge page more, then trim both ends to a 2 MiB-aligned range.
     const std::size_t reserved = bytes + huge_page;
@@ -31,8 +36,10 @@ std::byte* MonotonicArena::map_chunk(std::size_t bytes) {
 }
 
 std::byte* MonotonicArena::add_chunk(std::size_t bytes) {
-    std::unique_ptr<std::byte, ChunkDelete> chunk(map_chunk(bytes), ChunkDelete{bytes});
-    chunks_.push_back(std::move(chunk));  // unmapped again if this throws
+    const bool mapped = bytes >= huge_page;
+    std::unique_ptr<std::byte, ChunkDelete> chunk(
+        mapped ? map_chunk(bytes) : static_cast<std::byte*>(::operator new(bytes)), ChunkDelete{bytes, mapped});
+    chunks_.push_back(std::move(chunk));  // freed again if this throws
     return chunks_.back().get();
 }
 
@@ -46,8 +53,13 @@ void* MonotonicArena::allocate(std::size_t bytes) {
         return block;
     }
     if (rounded > left_) {
-        next_ = add_chunk(chunk_bytes_);
-        left_ = chunk_bytes_;
+        // Doubling: a small load takes a few small chunks, a large one soon whole ones.
+        std::size_t size = std::min(next_chunk_, chunk_bytes_);
+        while (size < rounded) size *= 2;
+        size = std::min(size, chunk_bytes_);
+        next_chunk_ = std::min(size * 2, chunk_bytes_);
+        next_ = add_chunk(size);
+        left_ = size;
     }
     void* block = next_;
     next_ += rounded;

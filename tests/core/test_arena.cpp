@@ -1,6 +1,7 @@
 // The arena a loaded planner's per-area tables live in (core/arena.hpp): aligned,
-// disjoint blocks carved from 2 MiB-aligned chunks, large blocks on their own, objects
-// made through ArenaAllocator destroyed with their last owner, the arena with the last.
+// disjoint blocks carved from doubling chunks (2 MiB-aligned from 2 MiB on), large blocks
+// on their own, objects made through ArenaAllocator destroyed with their last owner, the
+// arena with the last.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -46,8 +47,26 @@ TEST_CASE("arena: blocks are aligned, disjoint and packed into chunks", "[core][
     std::sort(blocks.begin(), blocks.end());
     for (std::size_t k = 1; k < blocks.size(); ++k)
         CHECK(blocks[k - 1].first + blocks[k - 1].second <= blocks[k].first);
-    // The chunk starts on a 2 MiB boundary (so that its huge pages are whole).
-    CHECK(blocks.front().first % (std::uintptr_t{1} << 21) == 0);
+}
+
+TEST_CASE("arena: chunks double from 64 KiB, those of 2 MiB and more on 2 MiB boundaries", "[core][arena]") {
+    constexpr std::size_t block = std::size_t{1} << 16, huge = std::size_t{1} << 21;
+    MonotonicArena arena;  // chunks up to 8 MiB
+    // Chunk k (from 1) holds 2^(k-1) blocks of 64 KiB, up to 128 in the 8 MiB ones: 64 KiB,
+    // 128 KiB, …, 1 MiB from operator new, then 2, 4, 8, 8 MiB mapped.
+    std::vector<std::uintptr_t> starts;  // the first block of each chunk
+    for (std::size_t k = 0; k < 383; ++k) {
+        const std::size_t before = arena.chunk_count();
+        void* p = arena.allocate(block);
+        std::memset(p, 0x5a, block);
+        if (arena.chunk_count() != before) starts.push_back(address(p));
+    }
+    REQUIRE(starts.size() == 9);
+    CHECK(arena.bytes_used() == 383 * block);
+    for (std::size_t k = 5; k < starts.size(); ++k) CHECK(starts[k] % huge == 0);
+    // One more block starts a tenth chunk (the ninth's 128 blocks are used up).
+    arena.allocate(1);
+    CHECK(arena.chunk_count() == 10);
 }
 
 TEST_CASE("arena: a block larger than a chunk gets its own, the current chunk goes on", "[core][arena]") {

@@ -33,14 +33,17 @@ private:
     std::size_t size_ = 0;
 };
 
-/// Bump allocation from chunks of `chunk_bytes` (mapped from the kernel on 2 MiB
-/// boundaries, advised for huge pages under a HugePageAdvice scope; only what is written becomes
-/// resident); a block larger than a chunk gets a chunk of its own. Nothing is freed
+/// Bump allocation from chunks that double from 64 KiB up to `chunk_bytes`: the small ones
+/// from operator new (so that a process that loads small planners again and again reuses
+/// its allocator's memory), the rest mapped from the kernel on 2 MiB boundaries and
+/// advised for huge pages under a HugePageAdvice scope (only what is written becomes
+/// resident). A block larger than `chunk_bytes` gets a chunk of its own. Nothing is freed
 /// before the arena. Not thread-safe: one writer at a time (a loader's thread).
 class MonotonicArena {
 public:
     static constexpr std::size_t alignment = alignof(std::max_align_t);
     static constexpr std::size_t huge_page = std::size_t{1} << 21;
+    static constexpr std::size_t first_chunk = std::size_t{1} << 16;
     /// `bytes` rounded up to a multiple of `unit` (a power of two).
     static constexpr std::size_t round_up(std::size_t bytes, std::size_t unit = alignment) noexcept {
         return (bytes + unit - 1) & ~(unit - 1);
@@ -60,11 +63,13 @@ public:
 private:
     struct ChunkDelete {
         std::size_t bytes = 0;
+        bool mapped = false;  // else from operator new
         void operator()(std::byte* chunk) const noexcept;
     };
     static std::byte* map_chunk(std::size_t bytes);
     std::byte* add_chunk(std::size_t bytes);
     std::size_t chunk_bytes_;
+    std::size_t next_chunk_ = first_chunk;  // the size of the next shared chunk
     std::vector<std::unique_ptr<std::byte, ChunkDelete>> chunks_;
     std::byte* next_ = nullptr;
     std::size_t left_ = 0, used_ = 0;
