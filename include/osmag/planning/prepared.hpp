@@ -83,9 +83,9 @@ struct LoadPreparedOptions {
     bool verify_checksum = true;
     /// Back the large loaded tables with 2 MiB pages (HugePageAdvice): fewer, larger page
     /// faults. Measured on a VM whose host takes free memory back (free page reporting),
-    /// the 100,240-area campus loaded in 185–223 ms while the host still backed the pages
-    /// and in 335–608 ms when it did not, against a steady 251–281 ms without; so it is
-    /// off unless asked for (a machine whose free memory stays backed gains).
+    /// the 100,240-area campus loaded in 168–223 ms while the host still backed the pages
+    /// and in 338–513 ms when it did not, against a steady 225–264 ms without; so it is
+    /// off unless asked for (a machine whose free memory stays backed should gain).
     bool huge_pages = false;
 };
 
