@@ -182,6 +182,36 @@ TEST_CASE("prepared planner: generated campus, every profile, update after load"
     }
 }
 
+TEST_CASE("prepared planner: a map of ten thousand areas loads back query for query", "[planning][prepared]") {
+    // From 10,000 areas the loader builds the point index on its second thread, beside the
+    // search tables (prepared_load.cpp); smaller maps build it after the join.
+    const mapgen::Layout layout{4, 5, 240};
+    const std::string path = generated_map(layout, "ten-thousand.osm");
+    const auto map = model::Map::load(path);
+    REQUIRE(map->graph.areas().size() >= 10000);
+    const planning::Planner built(map->graph, model_of("pedestrian"));
+    const std::string file = test::temp_dir() + "/ten-thousand.osmagp";
+    built.save_prepared(file, path, {});
+    const auto loaded = planning::Planner::load_prepared(file);
+    CHECK(loaded.map->graph.areas().size() == map->graph.areas().size());
+    check_same_planner(built, *loaded.planner, 40);
+    // Every leaf's centre is located in the same area by both.
+    std::size_t located = 0;
+    for (const auto leaf : map->graph.leaves()) {
+        const auto& polygon = map->graph.area(leaf).polygon;
+        if (polygon.size() < 3 || map->graph.area(leaf).levels.empty()) continue;
+        double x = 0, y = 0;
+        for (const auto& p : polygon) x += p.x, y += p.y;
+        const PlacePoint centre{x / static_cast<double>(polygon.size()), y / static_cast<double>(polygon.size()),
+                                map->graph.area(leaf).levels.lowest()};
+        const auto a = built.locate(centre), b = loaded.planner->locate(centre);
+        REQUIRE(a.found == b.found);
+        CHECK(a.area == b.area);
+        located += a.found ? 1 : 0;
+    }
+    CHECK(located > 9000);
+}
+
 TEST_CASE("prepared planner: preparing a map twice gives the same file", "[planning][prepared]") {
     const std::string path = generated_map({2, 3, 3}, "twice.osm");
     const auto map = model::Map::load(path);
