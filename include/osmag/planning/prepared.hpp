@@ -84,8 +84,8 @@ struct LoadPreparedOptions {
     /// Back the large loaded tables with 2 MiB pages (HugePageAdvice): fewer, larger page
     /// faults. Measured on a VM whose host takes free memory back (free page reporting),
     /// the 100,240-area campus loaded in 168–223 ms while the host still backed the pages
-    /// and in 338–513 ms when it did not, against a steady 225–264 ms without; so it is
-    /// off unless asked for (a machine whose free memory stays backed should gain).
+    /// and in 338–513 ms when it did not, against 225–264 ms without (in the same hour);
+    /// so it is off unless asked for (a machine whose free memory stays backed should gain).
     bool huge_pages = false;
 };
 
