@@ -54,7 +54,7 @@ void* MonotonicArena::allocate(std::size_t bytes) {
     }
     if (rounded > left_) {
         // Doubling: a small load takes a few small chunks, a large one soon whole ones.
-        std::size_t size = std::min(next_chunk_, chunk_bytes_);
+        std::size_t size = next_chunk_;  // at most chunk_bytes_ (at least 2 MiB)
         while (size < rounded) size *= 2;
         size = std::min(size, chunk_bytes_);
         next_chunk_ = std::min(size * 2, chunk_bytes_);

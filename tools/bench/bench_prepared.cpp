@@ -38,6 +38,15 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Runs `work` in a forked child (so that its memory is not this process's to reuse) and
+/// returns the child's exit status, -1 when it could not run or did not exit.
+int exit_status_of_child(const std::function<int()>& work) {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(work());
+    int status = 0;
+    return child > 0 && ::waitpid(child, &status, 0) == child && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 /// Planner::save_prepared on the real map (the planner built once, outside the loop).
 void BM_PrepareRealMap(benchmark::State& state) {
     const auto map = osmag::bench::load_real_map(state);
@@ -70,13 +79,7 @@ void BM_LoadPreparedRealMapFresh(benchmark::State& state) {
     const std::string source = osmag::bench::real_map_path();
     if (source.empty() || !fs::exists(source)) return state.SkipWithError("the real map is not there");
     const std::string path = prepared_path("real-fresh");
-    const auto in_child = [](const std::function<int()>& work) {
-        const pid_t child = ::fork();
-        if (child == 0) ::_exit(work());
-        int status = 0;
-        return child > 0 && ::waitpid(child, &status, 0) == child && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    };
-    if (in_child([&] {
+    if (exit_status_of_child([&] {
             const auto map = osmag::model::Map::load(source);
             Planner(map->graph, pedestrian()).save_prepared(path, source, {}, true);
             return 0;
@@ -86,7 +89,7 @@ void BM_LoadPreparedRealMapFresh(benchmark::State& state) {
     for (auto _ : state) {
         int pipe_ends[2];
         if (::pipe(pipe_ends) != 0) return state.SkipWithError("no pipe");
-        const int status = in_child([&] {
+        const int status = exit_status_of_child([&] {
             const auto t0 = std::chrono::steady_clock::now();
             const auto prepared = Planner::load_prepared(path);
             const double ms = ms_since(t0);
@@ -115,14 +118,11 @@ void BM_LoadPreparedGeneratedGrid(benchmark::State& state) {
     const std::string path = prepared_path("grid");
     // Prepared in a child process, so that this one loads with a fresh heap, as
     // `osmag plan MAP.osmagp` does (memory the prepare freed would be reused here).
-    const pid_t child = ::fork();
-    if (child == 0) {
-        const auto map = osmag::model::Map::load(grid);
-        Planner(map->graph, pedestrian()).save_prepared(path, grid, {}, true);
-        ::_exit(0);
-    }
-    int status = 0;
-    if (child < 0 || ::waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    if (exit_status_of_child([&] {
+            const auto map = osmag::model::Map::load(grid);
+            Planner(map->graph, pedestrian()).save_prepared(path, grid, {}, true);
+            return 0;
+        }) != 0)
         return state.SkipWithError("preparing the grid failed");
     // OSMAG_BENCH_HUGE_PAGES=1: LoadPreparedOptions::huge_pages (one run per process, as
     // for the default: the second load would reuse the first one's freed memory).
