@@ -141,11 +141,14 @@ private:
         const auto* t = passages.table[c];
         for (std::size_t i = 0; i < t->size(); ++i) {
             const PassageIndex u = t->passages[i];
-            for (std::uint32_t e = passages.edge_begin[u]; e < passages.edge_begin[u + 1]; ++e) {
-                const auto& edge = passages.edges[e];
-                if (edge.area != c) continue;
-                const auto lu = node_of(u), lv = node_of(edge.to);
-                adjacency_[lu].push_back({lv, c, edge.i, edge.j, edge.cost});
+            const EdgeRun* runs = passages.runs_of(u);
+            for (const EdgeRun* run = runs; run != runs + 2; ++run) {
+                if (run->area != c) continue;
+                for (std::uint32_t e = run->begin; e < run->end; ++e) {
+                    const auto& edge = passages.edges[e];
+                    const auto lu = node_of(u), lv = node_of(edge.to);
+                    adjacency_[lu].push_back({lv, c, run->i, edge.j, edge.cost});
+                }
             }
         }
     }

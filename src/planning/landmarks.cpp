@@ -21,7 +21,7 @@ void costs_from(const PassageGraph& passages, PassageIndex source, std::vector<d
         const auto [d, u] = heap.top();
         heap.pop();
         if (d > dist[u]) continue;
-        for (std::uint32_t e = passages.edge_begin[u]; e < passages.edge_begin[u + 1]; ++e) {
+        for (std::uint32_t e = passages.edges_begin(u); e < passages.edges_end(u); ++e) {
             const auto& edge = passages.edges[e];
             const double through = d + edge.cost;
             if (through < dist[edge.to]) {

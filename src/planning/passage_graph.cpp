@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace osmag::planning {
 
@@ -122,9 +124,29 @@ void PassageGraph::evaluate_model() {
     lower_bound = std::max(0.0, model->lower_bound_per_metre());
 }
 
+namespace {
+
+// The run of passage u through leaf `area` (u at position i of its table), made on its
+// first edge: leaves come in ascending order, so u's lower leaf is its first run.
+std::size_t run_slot(std::vector<EdgeRun>& runs, PassageIndex u, AreaIndex area, std::size_t i) {
+    for (std::size_t k = 2 * std::size_t{u}; k < 2 * std::size_t{u} + 2; ++k) {
+        if (runs[k].area == area) return k;
+        if (runs[k].area == none) {
+            runs[k].area = area;
+            runs[k].i = static_cast<std::uint32_t>(i);
+            return k;
+        }
+    }
+    // Only a passage's two sides list it (costs::unique_passages).
+    throw std::logic_error("passage " + std::to_string(u) + " is in the cost tables of more than two areas");
+}
+
+}  // namespace
+
 void PassageGraph::build_edges(PlannerStats& stats) {
     const std::size_t np = graph->passages().size();
-    std::vector<std::vector<PassageEdge>> out(np);
+    runs.assign(2 * np, EdgeRun{none, 0, 0, 0});
+    std::vector<std::vector<PassageEdge>> out(2 * np);  // per run
     std::size_t leaf_count = 0;
     for (AreaIndex a = 0; a < table.size(); ++a) {
         const auto* t = table[a];
@@ -142,18 +164,16 @@ void PassageGraph::build_edges(PlannerStats& stats) {
                 if (!h) continue;
                 const double c = segment_cost(a, *h, z[v] - z[u]);
                 if (!std::isfinite(c)) continue;
-                out[u].push_back({v, a, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
-                                  c + penalty[v]});
+                out[run_slot(runs, u, a, i)].push_back({v, static_cast<std::uint32_t>(j), c + penalty[v]});
             }
         }
     }
-    edge_begin.assign(np + 1, 0);
     edges.clear();
-    for (std::size_t u = 0; u < np; ++u) {
-        edge_begin[u] = static_cast<std::uint32_t>(edges.size());
-        edges.insert(edges.end(), out[u].begin(), out[u].end());
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        runs[k].begin = static_cast<std::uint32_t>(edges.size());
+        edges.insert(edges.end(), out[k].begin(), out[k].end());
+        runs[k].end = static_cast<std::uint32_t>(edges.size());
     }
-    edge_begin[np] = static_cast<std::uint32_t>(edges.size());
     stats.leaf_areas = leaf_count;
     stats.edges = edges.size();
     stats.usable_passages = 0;

@@ -23,13 +23,22 @@ inline constexpr std::uint32_t none = model::no_index;
 /// "way/-12 (name)": an area as messages name it.
 std::string describe_area(const model::AreaGraph& graph, AreaIndex area);
 
-/// An edge from passage u (its row of PassageGraph::edges) to `to` through leaf `area`,
-/// between positions i and j of the area's cost table.
+/// An edge from passage u to `to` through the leaf of its run (EdgeRun), from u's
+/// position in that leaf's cost table to position j. Sixteen bytes: a campus has millions.
 struct PassageEdge {
     PassageIndex to;
-    AreaIndex area;
-    std::uint32_t i, j;
+    std::uint32_t j;
     double cost;  ///< the segment's cost plus the penalty of `to`
+};
+
+/// The edges from passage u through one leaf: PassageGraph::edges[begin, end), u at
+/// position i of the leaf's cost table. A passage is in the tables of at most two
+/// leaves (its two sides), so it has two runs, the lower area first; an empty run has
+/// area `none` and i 0.
+struct EdgeRun {
+    AreaIndex area;
+    std::uint32_t i;
+    std::uint32_t begin, end;
 };
 
 /// Built once with the planner (refresh_costs() re-evaluates the model); the queries only
@@ -58,8 +67,9 @@ struct PassageGraph {
     // search only enters them to reach the goal.
     std::vector<char> dead_end;
 
-    // The graph (CSR): the edges from passage u are edges[edge_begin[u] .. edge_begin[u + 1]).
-    std::vector<std::uint32_t> edge_begin;
+    // The graph (CSR): the edges from passage u are its two runs, runs[2u] and runs[2u + 1],
+    // edges[runs[2u].begin .. runs[2u + 1].end), each run's edges through one leaf.
+    std::vector<EdgeRun> runs;
     std::vector<PassageEdge> edges;
     double lower_bound = 0.0;  // CostModel::lower_bound_per_metre, at least 0
 
@@ -90,7 +100,16 @@ struct PassageGraph {
     /// Adds `delta` to the dirty count of `area` and its ancestors.
     void mark_dirty(AreaIndex area, int delta);
 
-    bool has_edges(PassageIndex p) const { return edge_begin[p + 1] > edge_begin[p]; }
+    std::uint32_t edges_begin(PassageIndex p) const { return runs[2 * std::size_t{p}].begin; }
+    std::uint32_t edges_end(PassageIndex p) const { return runs[2 * std::size_t{p} + 1].end; }
+    bool has_edges(PassageIndex p) const { return edges_end(p) > edges_begin(p); }
+    /// The two runs of passage p.
+    const EdgeRun* runs_of(PassageIndex p) const { return &runs[2 * std::size_t{p}]; }
+    /// The run of passage p that holds edge e. Precondition: e is one of p's edges.
+    const EdgeRun& run_of(PassageIndex p, std::uint32_t e) const {
+        const EdgeRun* r = runs_of(p);
+        return e < r[0].end ? r[0] : r[1];
+    }
     bool area_usable(AreaIndex a) const { return table[a] && allowed[a] && !blocked[a]; }
     bool passage_open(PassageIndex p) const { return usable[p] && !passage_blocked[p]; }
     double segment_cost(AreaIndex area, double horizontal, double rise) const {

@@ -148,13 +148,18 @@ RouteGraph Planner::route_graph() const {
     const auto& g = impl_->passages;
     RouteGraph out;
     std::vector<char> used(g.crossing.size(), 0);
-    for (PassageIndex p = 0; p + 1 < g.edge_begin.size(); ++p) {
+    for (PassageIndex p = 0; p < g.crossing.size(); ++p) {
         if (!g.passage_open(p)) continue;
-        for (std::uint32_t e = g.edge_begin[p]; e < g.edge_begin[p + 1]; ++e) {
-            const PassageEdge& edge = g.edges[e];
-            if (g.blocked[edge.area] || !g.passage_open(edge.to)) continue;
-            out.edges.push_back({p, edge.to, edge.area, edge.cost, *g.table[edge.area]->cost(edge.i, edge.j), edge.i, edge.j});
-            used[p] = used[edge.to] = 1;
+        const EdgeRun* runs = g.runs_of(p);
+        for (const EdgeRun* run = runs; run != runs + 2; ++run) {
+            if (run->begin == run->end || g.blocked[run->area]) continue;
+            for (std::uint32_t e = run->begin; e < run->end; ++e) {
+                const PassageEdge& edge = g.edges[e];
+                if (!g.passage_open(edge.to)) continue;
+                const double length = *g.table[run->area]->cost(run->i, edge.j);
+                out.edges.push_back({p, edge.to, run->area, edge.cost, length, run->i, edge.j});
+                used[p] = used[edge.to] = 1;
+            }
         }
     }
     for (PassageIndex p = 0; p < used.size(); ++p)

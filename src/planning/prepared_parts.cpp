@@ -15,12 +15,40 @@ namespace osmag::planning {
 
 namespace {
 
-static_assert(sizeof(PassageEdge) == 24, "PassageEdge is stored as raw bytes: no padding");
+static_assert(sizeof(PassageEdge) == 16, "PassageEdge is stored as raw bytes: no padding");
+static_assert(sizeof(EdgeRun) == 16, "EdgeRun is stored as raw bytes: no padding");
 static_assert(sizeof(Summary::Step) == 16, "Summary::Step is stored as raw bytes: no padding");
 
 template <class T>
 void check_size(BinaryReader& in, const std::vector<T>& values, std::size_t expected, const char* what) {
     if (values.size() != expected) in.fail(std::string(what) + ": wrong size");
+}
+
+/// The runs cover the edges in order, two per passage; each edge joins its passage and
+/// `to` through positions i and j of its run's cost table.
+void check_runs(BinaryReader& in, const PassageGraph& g) {
+    const std::size_t na = g.table.size(), np = g.crossing.size();
+    std::uint32_t next = 0;
+    for (std::size_t k = 0; k < g.runs.size(); ++k) {
+        const EdgeRun& run = g.runs[k];
+        const auto u = static_cast<PassageIndex>(k / 2);
+        if (run.begin != next || run.end < run.begin || run.end > g.edges.size())
+            in.fail("edge runs do not cover the edges in order");
+        next = run.end;
+        if (run.begin == run.end) {
+            if (run.area != none || run.i != 0) in.fail("an empty edge run names an area");
+            continue;
+        }
+        const auto* t = run.area < na ? g.table[run.area] : nullptr;
+        if (!t || run.i >= t->size() || t->passages[run.i] != u)
+            in.fail("edge run " + std::to_string(k) + " does not match its area's cost table");
+        for (std::uint32_t e = run.begin; e < run.end; ++e) {
+            const PassageEdge& edge = g.edges[e];
+            if (edge.to >= np || edge.j >= t->size() || t->passages[edge.j] != edge.to || !(edge.cost >= 0.0))
+                in.fail("edge " + std::to_string(e) + " does not match its area's cost table");
+        }
+    }
+    if (next != g.edges.size()) in.fail("edge runs do not cover the edges in order");
 }
 
 }  // namespace
@@ -35,7 +63,7 @@ void PassageGraph::save(BinaryWriter& out) const {
     out.put_vector(penalty);
     out.put_vector(passage_seconds);
     out.put_vector(dead_end);
-    out.put_vector(edge_begin);
+    out.put_vector(runs);
     out.put_vector(edges);
     out.put(lower_bound);
 }
@@ -49,7 +77,7 @@ void PassageGraph::load(BinaryReader& in) {
     penalty = in.get_vector<double>("penalties");
     passage_seconds = in.get_vector<double>("passage times");
     dead_end = in.get_vector<char>("dead ends");
-    edge_begin = in.get_vector<std::uint32_t>("edge offsets");
+    runs = in.get_vector<EdgeRun>("edge runs");
     edges = in.get_vector<PassageEdge>("edges");
     lower_bound = in.get<double>("lower bound");
     check_size(in, allowed, na, "allowed areas");
@@ -58,25 +86,14 @@ void PassageGraph::load(BinaryReader& in) {
     check_size(in, penalty, np, "penalties");
     check_size(in, passage_seconds, np, "passage times");
     check_size(in, dead_end, np, "dead ends");
-    check_size(in, edge_begin, np + 1, "edge offsets");
+    check_size(in, runs, 2 * np, "edge runs");
     if (!(lower_bound >= 0.0) || !std::isfinite(lower_bound)) in.fail("lower bound not a cost");
     for (const double p : penalty) in.check_cost(p, "penalty");
     for (const double s : passage_seconds) in.check_cost(s, "passage time");
     for (std::size_t a = 0; a < na; ++a)
         if (component[a] != none ? component[a] >= component_size_of.size() : table[a] != nullptr)
             in.fail("component of area " + std::to_string(a) + " out of range");
-    if (edge_begin.front() != 0 || edge_begin.back() != edges.size()) in.fail("edge offsets do not cover the edges");
-    for (PassageIndex u = 0; u < np; ++u) {
-        if (edge_begin[u] > edge_begin[u + 1]) in.fail("edge offsets not ascending");
-        for (std::uint32_t e = edge_begin[u]; e < edge_begin[u + 1]; ++e) {
-            const PassageEdge& edge = edges[e];
-            const auto* t = edge.area < na ? table[edge.area] : nullptr;
-            // The edge joins u and `to` through positions i and j of its area's table.
-            if (!t || edge.to >= np || edge.i >= t->size() || edge.j >= t->size() || t->passages[edge.i] != u ||
-                t->passages[edge.j] != edge.to || !(edge.cost >= 0.0))
-                in.fail("edge " + std::to_string(e) + " does not match its area's cost table");
-        }
-    }
+    check_runs(in, *this);
     in.expect_end();
 }
 

@@ -166,7 +166,8 @@ private:
             const auto& s = steps[k];
             if (s.via == Via::edge) {
                 const auto& e = passages_.edges[s.a];
-                hops.push_back({e.area, e.i, e.j, s.node, e.to});
+                const EdgeRun& run = passages_.run_of(s.node, s.a);
+                hops.push_back({run.area, run.i, e.j, s.node, e.to});
             } else if (s.via == Via::summary) {
                 core_.hierarchy.expand(passages_, s.a, s.b, s.c, hops);
             }

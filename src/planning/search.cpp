@@ -147,12 +147,16 @@ void Search::offer_goal(std::uint32_t u, double gu) {
 }
 
 void Search::expand_edges(std::uint32_t u, double gu, AreaIndex only_area, std::uint32_t gen) {
-    for (std::uint32_t e = passages_.edge_begin[u]; e < passages_.edge_begin[u + 1]; ++e) {
-        const auto& edge = passages_.edges[e];
-        if (only_area != none && edge.area != only_area) continue;
-        if (passages_.blocked[edge.area] || passages_.passage_blocked[edge.to]) continue;
-        if (passages_.dead_end[edge.to] && state_.goal_stamp[edge.to] != gen) continue;
-        relax(edge.to, gu + edge.cost, {u, Via::edge, e, 0, 0});
+    const EdgeRun* runs = passages_.runs_of(u);
+    for (const EdgeRun* run = runs; run != runs + 2; ++run) {
+        if (run->begin == run->end || (only_area != none && run->area != only_area) || passages_.blocked[run->area])
+            continue;
+        for (std::uint32_t e = run->begin; e < run->end; ++e) {
+            const auto& edge = passages_.edges[e];
+            if (passages_.passage_blocked[edge.to]) continue;
+            if (passages_.dead_end[edge.to] && state_.goal_stamp[edge.to] != gen) continue;
+            relax(edge.to, gu + edge.cost, {u, Via::edge, e, 0, 0});
+        }
     }
 }
 

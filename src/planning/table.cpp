@@ -103,16 +103,20 @@ private:
             const auto [cost, u] = queue.top();
             queue.pop();
             if (cost > best[u].cost) continue;
-            for (std::uint32_t e = passages_.edge_begin[u]; e < passages_.edge_begin[u + 1]; ++e) {
-                const PassageEdge& edge = passages_.edges[e];
-                if (passages_.blocked[edge.area] || passages_.passage_blocked[edge.to]) continue;
-                const double next = cost + edge.cost;
-                if (!(next < best[edge.to].cost)) continue;
-                const double h = *passages_.table[edge.area]->cost(edge.i, edge.j);
-                const Step leg = piece(edge.area, h, passages_.z[edge.to] - passages_.z[u]);
-                best[edge.to] = {next, best[u].length + leg.length,
-                                 best[u].time + leg.time + passages_.passage_seconds[edge.to]};
-                queue.push({next, edge.to});
+            const EdgeRun* runs = passages_.runs_of(u);
+            for (const EdgeRun* run = runs; run != runs + 2; ++run) {
+                if (run->begin == run->end || passages_.blocked[run->area]) continue;
+                for (std::uint32_t e = run->begin; e < run->end; ++e) {
+                    const PassageEdge& edge = passages_.edges[e];
+                    if (passages_.passage_blocked[edge.to]) continue;
+                    const double next = cost + edge.cost;
+                    if (!(next < best[edge.to].cost)) continue;
+                    const double h = *passages_.table[run->area]->cost(run->i, edge.j);
+                    const Step leg = piece(run->area, h, passages_.z[edge.to] - passages_.z[u]);
+                    best[edge.to] = {next, best[u].length + leg.length,
+                                     best[u].time + leg.time + passages_.passage_seconds[edge.to]};
+                    queue.push({next, edge.to});
+                }
             }
         }
         return seeded;
