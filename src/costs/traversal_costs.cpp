@@ -393,8 +393,11 @@ ComputedArea TraversalCosts::Impl::compute_area(const model::AreaGraph& graph, c
 
 void TraversalCosts::Impl::key_loaded_results() {
     if (!unkeyed) return;
-    for (std::size_t k = 0; k < results.size(); ++k)
+    for (std::size_t k = 0; k < results.size(); ++k) {
+        // Made non-const by load (allocate_shared); the update has the costs to itself.
+        const_cast<AreaResult&>(*results[k]).own_rings();
         cache.emplace(cache_key(*unkeyed, unkeyed->area(areas[k].area), options), results[k]);
+    }
     unkeyed = nullptr;
 }
 

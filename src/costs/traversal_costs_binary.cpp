@@ -77,7 +77,7 @@ void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, d
     put_costs(out, view);
     out.put_vector(r.site_planner);
     const RingSource source = radius > 0        ? RingSource::stored
-                              : r.rings.empty() ? RingSource::none
+                              : r.ring_count() == 0 ? RingSource::none
                                                 : RingSource::polygon;
     out.put(static_cast<std::uint8_t>(source));
     if (source == RingSource::stored) {
@@ -88,7 +88,7 @@ void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, d
     out.put_bool(outline.has_value());
     if (!outline) return;
     // Most outlines are the ring itself (already counter-clockwise and clean).
-    const bool outline_is_ring = !r.rings.empty() && *outline->ring == r.rings.front();
+    const bool outline_is_ring = r.ring_count() > 0 && *outline->ring == r.ring(0);
     out.put_bool(outline_is_ring);
     if (!outline_is_ring) out.put_vector(*outline->ring);
     out.put_bool(outline->simple);
@@ -98,7 +98,7 @@ void get_rings(BinaryReader& in, const model::AreaGraph& graph, const AreaCosts&
     const auto source = in.get<std::uint8_t>("ring source");
     if (source == static_cast<std::uint8_t>(RingSource::polygon)) {
         // The polygon a dropped planner is rebuilt from is the area's (AreaResult::drop_planner).
-        r.rings.assign(1, graph.area(view.area).polygon);
+        r.borrowed_ring = &graph.area(view.area).polygon;
     } else if (source == static_cast<std::uint8_t>(RingSource::stored)) {
         r.rings.resize(in.get_count("free-space components", 4));
         for (auto& ring : r.rings) {
@@ -112,7 +112,7 @@ void get_rings(BinaryReader& in, const model::AreaGraph& graph, const AreaCosts&
     r.has_outline = in.get_bool("outline");
     if (!r.has_outline) return;
     const bool outline_is_ring = in.get_bool("outline is the ring");
-    if (outline_is_ring && r.rings.empty()) in.fail("an outline without a ring");
+    if (outline_is_ring && r.ring_count() == 0) in.fail("an outline without a ring");
     if (!outline_is_ring) {
         r.outline = in.get_vector<LocalPoint>("free-space outline");
         if (r.outline.empty()) in.fail("an empty free-space outline");

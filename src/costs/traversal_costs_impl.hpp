@@ -44,30 +44,42 @@ struct AreaResult {
     /// shrunk by it. The visibility graphs of every area are most of the costs' memory on
     /// a big map, so a point robot's planner is dropped once the pairs are solved, and a
     /// loaded result (TraversalCosts::load) never has them: `planner(k)` builds them
-    /// again from `rings`, once, when a query needs them.
+    /// again from its rings, once, when a query needs them.
     std::vector<PolygonShortestPaths> planners;
     /// What the planners are built from: the polygon as given, or the free space's
     /// components (with a radius, kept beside the planners for the prepared file).
     std::vector<std::vector<LocalPoint>> rings;
+    /// Instead of `rings`, a loaded point robot's one ring: its area's polygon in the graph
+    /// it was loaded for (TraversalCosts::load), not copied: every polygon again at load.
+    /// The result copies it (own_rings) before the cache keeps it past that graph.
+    const std::vector<LocalPoint>* borrowed_ring = nullptr;
     /// Per passage: the planner its crossing site (the view's `crossing_sites`) lies in,
     /// -1 when unusable.
     std::vector<int> site_planner;
-    bool rebuild = false;                 // planners dropped: built from `rings` on demand
+    bool rebuild = false;                 // planners dropped: built from the rings on demand
     /// rebuild: the single planner's cleaned ring (free_space_outline), when it is valid;
-    /// `outline` is empty when it is `rings.front()` (most are: the polygon is clean).
+    /// `outline` is empty when it is ring(0) (most are: the polygon is clean).
     bool has_outline = false;
     std::vector<LocalPoint> outline;
     bool outline_simple = false;
     mutable std::once_flag rebuilt_once;
     mutable std::vector<PolygonShortestPaths> rebuilt;
 
-    std::size_t planner_count() const noexcept { return rebuild ? rings.size() : planners.size(); }
+    std::size_t ring_count() const noexcept { return borrowed_ring ? 1 : rings.size(); }
+    const std::vector<LocalPoint>& ring(std::size_t k) const { return borrowed_ring ? *borrowed_ring : rings[k]; }
+    /// The borrowed ring copied into `rings`. Not while queries run (an update's).
+    void own_rings() {
+        if (!borrowed_ring) return;
+        rings.assign(1, *borrowed_ring);
+        borrowed_ring = nullptr;
+    }
+    std::size_t planner_count() const noexcept { return rebuild ? ring_count() : planners.size(); }
     const PolygonShortestPaths& planner(std::size_t k) const {
         if (!rebuild) return planners[k];
         std::call_once(rebuilt_once, [this] {
             std::vector<PolygonShortestPaths> built;  // assigned whole: a throw leaves none
-            built.reserve(rings.size());
-            for (const auto& ring : rings) built.emplace_back(ring);
+            built.reserve(ring_count());
+            for (std::size_t r = 0; r < ring_count(); ++r) built.emplace_back(ring(r));
             rebuilt = std::move(built);
         });
         return rebuilt[k];
@@ -77,7 +89,7 @@ struct AreaResult {
     std::optional<FreeSpaceOutline> outline_of_free_space() const {
         if (rebuild) {
             if (!has_outline) return std::nullopt;
-            return FreeSpaceOutline{outline.empty() ? &rings.front() : &outline, outline_simple};
+            return FreeSpaceOutline{outline.empty() ? &ring(0) : &outline, outline_simple};
         }
         if (planners.size() != 1 || !planners.front().valid()) return std::nullopt;
         return FreeSpaceOutline{&planners.front().ring(), planners.front().is_simple()};

@@ -173,6 +173,9 @@ TEST_CASE("prepared planner: generated campus, every profile, update after load"
         // The costs' cache is keyed again: an update to the same map recomputes nothing.
         const auto same = model::Map::load(path);
         CHECK(loaded.planner->update(same->graph) == 0);
+        // The reused tables no longer need the graph they were loaded for (a loaded table
+        // borrows its area's polygon until an update keys it).
+        loaded.map.reset();
         check_same_planner(built, *loaded.planner, 10);
         // And a planner saved after an update loads back the same (its tables now index
         // the new graph).
