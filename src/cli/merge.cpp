@@ -59,7 +59,7 @@ void apply_levels(const MergeCliOptions& o, std::vector<std::unique_ptr<model::M
             io::Document doc = maps[k]->document;
             std::size_t kept = 0;
             for (auto& way : doc.ways) {
-                const auto* type = way.tag("osmAG:type");
+                const auto type = way.tag("osmAG:type");
                 if (!type || *type != "area") continue;
                 if (!way.tag("level")) way.set_tag("level", level);
                 else kept += *way.tag("level") != level;

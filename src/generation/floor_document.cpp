@@ -96,7 +96,7 @@ private:
         way.id = next_way_--;
         for (const GridCorner c : ring) way.nodes.push_back(node(c));
         way.nodes.push_back(way.nodes.front());
-        way.tags = std::move(tags);
+        for (const io::Tag& tag : tags) way.tags.push_back(tag);
         doc_.add_way(std::move(way));
     }
 

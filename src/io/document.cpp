@@ -15,28 +15,16 @@ const char* to_string(ElementType type) noexcept {
 
 std::string ElementRef::str() const { return std::string(to_string(type)) + '/' + std::to_string(id); }
 
-const std::string* Element::tag(std::string_view key) const noexcept {
-    for (const auto& t : tags) {
-        if (t.key == key) return &t.value;
-    }
-    return nullptr;
-}
-
 void Element::set_tag(std::string_view key, std::string_view value) {
-    for (auto& t : tags) {
-        if (t.key == key) {
-            t.value.assign(value);
-            return;
-        }
-    }
-    tags.push_back({std::string(key), std::string(value)});
+    if (const auto i = tags.position(key)) return tags.set_value(*i, value);
+    tags.push_back({key, value});
 }
 
 bool Element::remove_tag(std::string_view key) {
-    const auto it = std::find_if(tags.begin(), tags.end(), [key](const Tag& t) { return t.key == key; });
-    if (it == tags.end()) return false;
-    const auto removed = static_cast<std::uint32_t>(it - tags.begin());
-    tags.erase(it);
+    const auto position = tags.position(key);
+    if (!position) return false;
+    const auto removed = static_cast<std::uint32_t>(*position);
+    tags.erase(*position);
     // Keep the layout pointing at the same tags: drop the removed tag's slot, shift the rest.
     layout.erase(std::remove_if(layout.begin(), layout.end(),
                                 [removed](const ChildSlot& s) {

@@ -215,6 +215,7 @@ void ElementBuilder::end(const xmlChar* localname, const xmlChar* prefix) {
     if (depth_ == 1) {
         Element& element = open_element();
         element.closing_text = take_text(element.layout.empty() ? std::string_view() : element_closing_indent);
+        element.tags.shrink_to_fit();  // the room appending left: 16 MB of the 100k campus
         open_ = Open::none;
     } else if (depth_ == 0) {
         result_.document.closing_text = take_text(root_closing_indent);
@@ -488,9 +489,8 @@ void ElementBuilder::start_tag_child(const Child& child) {
     }
     warn_other_attributes(attributes, {names_.k, names_.v}, "tag", child.line);
     Element& element = child.element;
-    if (element.tags.empty()) element.tags.reserve(8);
-    element.tags.push_back({std::move(*key), std::move(*value)});
-    const Tag& tag = element.tags.back();
+    element.tags.push_back({*key, *value});
+    const TagView tag = element.tags.back();
     const bool usual = attributes.size() == 2 && attributes[0].localname() == names_.k &&
                        attributes[1].localname() == names_.v && start_tag_.plain(child.tag.localname, attributes);
     const RawTagIndex raw = start_tag_.keep_if_unusual(usual, result_.document.raw_tags, [&](std::string& out) {

@@ -111,7 +111,7 @@ void start_tag(std::string& out, const Relation& relation) {
     element_start_tag(out, "relation", relation, nullptr, {ElementType::relation, relation.id});
 }
 
-void start_tag(std::string& out, const Tag& tag, const ElementRef& owner) {
+void start_tag(std::string& out, TagView tag, const ElementRef& owner) {
     out += "<tag";
     attribute(out, "k", tag.key, owner);
     attribute(out, "v", tag.value, owner);

@@ -18,7 +18,7 @@ void start_tag(std::string& out, const Way& way);
 void start_tag(std::string& out, const Relation& relation);
 /// "<tag k='…' v='…'", "<nd ref='…'", "<member type='…' ref='…' role='…'"; `owner` names
 /// the element in messages.
-void start_tag(std::string& out, const Tag& tag, const ElementRef& owner);
+void start_tag(std::string& out, TagView tag, const ElementRef& owner);
 void nd_start_tag(std::string& out, ElementId ref);
 void start_tag(std::string& out, const Member& member, const ElementRef& owner);
 

@@ -126,7 +126,7 @@ private:
 
     void demote_root(io::Node& node, const MergeInput& input) {
         const bool root_attribute = node.attribute("root") != nullptr;
-        const auto* name = node.tag("name");
+        const auto name = node.tag("name");
         const bool root_name = name && *name == "root";
         if (!root_attribute && !root_name) return;
         node.attributes.erase(std::remove_if(node.attributes.begin(), node.attributes.end(),
@@ -259,7 +259,7 @@ io::Document piece_of(const io::Document& document, Keep keep) {
 
 io::Document extract_level(const io::Document& document, double level) {
     return piece_of(document, [&](std::size_t w) {
-        const auto* text = document.ways[w].tag("level");
+        const auto text = document.ways[w].tag("level");
         const auto levels = text ? model::LevelSet::parse(*text) : std::nullopt;
         return !(text && levels && !levels->contains(level));
     });

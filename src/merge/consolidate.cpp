@@ -21,7 +21,7 @@ using model::LocalPoint;
 enum class Kind { other, area, passage };
 
 Kind kind_of(const io::Way& way) {
-    const auto* type = way.tag("osmAG:type");
+    const auto type = way.tag("osmAG:type");
     if (!type) return Kind::other;
     return *type == "area" ? Kind::area : *type == "passage" ? Kind::passage : Kind::other;
 }
@@ -41,7 +41,7 @@ public:
         for (std::size_t w = 0; w < doc_.ways.size(); ++w) {
             const Kind kind = kind_of(doc_.ways[w]);
             if (kind == Kind::other) continue;
-            const auto* text = doc_.ways[w].tag("level");
+            const auto text = doc_.ways[w].tag("level");
             const auto levels = text ? model::LevelSet::parse(*text) : std::nullopt;
             for (const auto id : doc_.ways[w].nodes) {
                 ways_of_[id].push_back(w);

@@ -201,7 +201,7 @@ private:
         way.set_tag("osmAG:from", from);
         way.set_tag("osmAG:to", to);
         way.set_tag("level", model::level_to_string(level));
-        if (const auto* height = doc_.ways[graph_.area(upper).way].tag("height")) way.set_tag("height", *height);
+        if (const auto height = doc_.ways[graph_.area(upper).way].tag("height")) way.set_tag("height", *height);
         FloorLink link{lower, upper, way.id, {wall.first, wall.second}};
         doc_.add_way(std::move(way));
         return link;

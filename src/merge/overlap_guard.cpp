@@ -9,7 +9,7 @@ namespace {
 constexpr long long max_cells_per_area = 256;
 
 bool is_area(const io::Way& way) {
-    const auto* type = way.tag("osmAG:type");
+    const auto type = way.tag("osmAG:type");
     return type && *type == "area" && way.closed();
 }
 
@@ -27,7 +27,7 @@ OverlapGuard::OverlapGuard(const io::Document& document,
         if (box.empty()) continue;
         box = {box.min_x - margin, box.min_y - margin, box.max_x + margin, box.max_y + margin};
         boxes_[w] = box;
-        const auto* text = way.tag("level");
+        const auto text = way.tag("level");
         if (const auto levels = text ? model::LevelSet::parse(*text) : std::nullopt) levels_[w] = *levels;
         const long long x0 = std::floor(box.min_x / cell_size_), x1 = std::floor(box.max_x / cell_size_);
         const long long y0 = std::floor(box.min_y / cell_size_), y1 = std::floor(box.max_y / cell_size_);

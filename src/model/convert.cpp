@@ -27,7 +27,7 @@ std::unordered_set<std::string> taken_texts(const io::Document& document, const 
     const auto note_ids = [&taken](const auto& elements) {
         for (const auto& element : elements) {
             for (const auto& tag : element.tags) {
-                if (tag.key == "osmAG:id") taken.insert(tag.value);
+                if (tag.key == "osmAG:id") taken.emplace(tag.value);
             }
         }
     };

@@ -11,13 +11,6 @@ namespace osmag::model {
 
 namespace {
 
-const std::string* find_tag(const io::Element& element, std::string_view key) noexcept {
-    for (const auto& tag : element.tags) {
-        if (tag.key == key) return &tag.value;
-    }
-    return nullptr;
-}
-
 const std::string* find_attribute(const io::Element& element, std::string_view name) noexcept {
     for (const auto& attribute : element.attributes) {
         if (attribute.name == name) return &attribute.value;
@@ -67,7 +60,7 @@ void GraphBuilder::choose_origin() {
     RootMarks marks;
     for (const auto& node : document_.nodes) {
         const std::string* flag = find_attribute(node, "root");
-        const std::string* name = find_tag(node, "name");
+        const auto name = node.tag("name");
         const bool by_attribute = flag && *flag == "true";
         const bool by_name = name && *name == "root";
         if (!by_attribute && !by_name) continue;
@@ -157,7 +150,7 @@ void GraphBuilder::read_elements() {
     graph_.passage_by_name_.reserve(ways);
     for (std::size_t w = 0; w < document_.ways.size(); ++w) {
         const io::Way& way = document_.ways[w];
-        const std::string* type = find_tag(way, "osmAG:type");
+        const auto type = way.tag("osmAG:type");
         if (!type) continue;
         if (*type == "area") read_area(way, w);
         else if (*type == "passage") read_passage(way, w);
@@ -172,8 +165,8 @@ void GraphBuilder::read_common(Element& element, std::size_t position, const io:
     element.way = index;
     element.way_id = way.id;
     element.line = way.line;
-    if (const auto* v = find_tag(way, "osmAG:id")) element.osmag_id = *v;
-    if (const auto* v = find_tag(way, "name")) element.name = *v;
+    if (const auto v = way.tag("osmAG:id")) element.osmag_id = *v;
+    if (const auto v = way.tag("name")) element.name = *v;
     read_levels(way, element.level_text, element.levels, kind);
     read_height(way, element.height, kind);
 }
@@ -181,11 +174,11 @@ void GraphBuilder::read_common(Element& element, std::size_t position, const io:
 void GraphBuilder::read_area(const io::Way& way, std::size_t index) {
     Area area;
     read_common(area, graph_.areas_.size(), way, index, "area");
-    if (const auto* v = find_tag(way, "osmAG:areaType")) {
+    if (const auto v = way.tag("osmAG:areaType")) {
         area.type_text = *v;
         area.type = parse_area_type(*v);
     }
-    if (const auto* v = find_tag(way, "osmAG:parent")) area.parent_ref.text = *v;
+    if (const auto v = way.tag("osmAG:parent")) area.parent_ref.text = *v;
     area.closed = way.closed();
     area.node_ids = way.nodes;
     if (area.closed) area.node_ids.pop_back();
@@ -199,8 +192,8 @@ void GraphBuilder::read_area(const io::Way& way, std::size_t index) {
 void GraphBuilder::read_passage(const io::Way& way, std::size_t index) {
     Passage passage;
     read_common(passage, graph_.passages_.size(), way, index, "passage");
-    if (const auto* v = find_tag(way, "osmAG:from")) passage.from.text = *v;
-    if (const auto* v = find_tag(way, "osmAG:to")) passage.to.text = *v;
+    if (const auto v = way.tag("osmAG:from")) passage.from.text = *v;
+    if (const auto v = way.tag("osmAG:to")) passage.to.text = *v;
     passage.node_ids = way.nodes;
     passage.points = points_of(passage.node_ids);
     graph_.passage_by_way_.emplace(way.id, passage.index);
@@ -210,7 +203,7 @@ void GraphBuilder::read_passage(const io::Way& way, std::size_t index) {
 }
 
 void GraphBuilder::read_levels(const io::Way& way, std::string& level_text, LevelSet& levels, const char* kind) {
-    const std::string* text = find_tag(way, "level");
+    const auto text = way.tag("level");
     if (!text) return;
     level_text = *text;
     if (auto parsed = LevelSet::parse(*text)) {
@@ -219,19 +212,19 @@ void GraphBuilder::read_levels(const io::Way& way, std::string& level_text, Leve
         return;
     }
     report(Diagnostic::error("level.unparseable",
-                             std::string(kind) + " " + way_ref(way.id) + " has level '" + *text +
+                             std::string(kind) + " " + way_ref(way.id) + " has level '" + std::string(*text) +
                                  "', which is not a level (expected e.g. 1, -1, 0.5, 1;2, 1-3); it is on no level")
                .about(way_ref(way.id))
                .in(file_, way.line));
 }
 
 void GraphBuilder::read_height(const io::Way& way, std::optional<double>& height, const char* kind) {
-    const std::string* text = find_tag(way, "height");
+    const auto text = way.tag("height");
     if (!text) return;
     height = parse_height(*text);
     if (height) return;
     report(Diagnostic::warning("height.unparseable",
-                               std::string(kind) + " " + way_ref(way.id) + " has height '" + *text +
+                               std::string(kind) + " " + way_ref(way.id) + " has height '" + std::string(*text) +
                                    "', which is not a positive number of metres; it is ignored")
                .about(way_ref(way.id))
                .in(file_, way.line));

@@ -26,7 +26,7 @@ std::optional<std::size_t> vertex_at(const detail::AreaShape& shape, LocalPoint 
 
 bool kind_matches(const std::string& kind, const model::Area& area, const io::Document& document) {
     if (kind == "*" || kind == area.type_text) return true;
-    const std::string* indoor = document.ways[area.way].tag("indoor");
+    const auto indoor = document.ways[area.way].tag("indoor");
     return indoor && *indoor == kind;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string_view>
 
 #include "osmag/core/binary.hpp"
@@ -157,8 +158,7 @@ void put_document_section(BinaryWriter& out, const io::Document& document) {
     for (const auto& way : document.ways) {
         out.put(way.id);
         out.put<std::int32_t>(way.line);
-        out.put_count(way.tags.size());
-        for (const auto& tag : way.tags) out.put_string(tag.key), out.put_string(tag.value);
+        out.put_string(way.tags.packed());  // as held: read back in one block
     }
 }
 
@@ -173,8 +173,11 @@ void read_document_ways(BinaryReader& in, io::Document& document) {
     for (auto& way : document.ways) {
         way.id = in.get<io::ElementId>("way id");
         way.line = in.get<std::int32_t>("way line");
-        way.tags.resize(in.get_count("tags", 8));
-        for (auto& tag : way.tags) tag.key = in.get_string("tag key"), tag.value = in.get_string("tag value");
+        try {
+            way.tags = io::TagList::from_packed(in.get_string("tags"));
+        } catch (const std::invalid_argument& e) {
+            in.fail(e.what());
+        }
     }
     in.expect_end();
     document.reindex();

@@ -13,7 +13,7 @@
 namespace osmag::planning {
 
 bool TagMatch::matches(const io::Element& element) const noexcept {
-    const std::string* found = element.tag(key);
+    const auto found = element.tag(key);
     return found && (value == "*" || *found == value);
 }
 
@@ -35,9 +35,9 @@ bool applies(const TagRule& rule, Scope scope, const io::Element& element) {
 std::optional<double> step_height(const io::Element& element) {
     std::optional<double> highest;
     for (const char* key : {"kerb:height", "step:height"}) {
-        const std::string* text = element.tag(key);
+        const auto text = element.tag(key);
         if (!text) continue;
-        std::string t = *text;
+        std::string t(*text);
         double scale = 1.0;
         if (t.size() > 2 && t.compare(t.size() - 2, 2, "cm") == 0) {
             scale = 0.01;

@@ -13,7 +13,7 @@ std::string tag_of(const io::Document& document, io::ElementId way_id, const std
     for (const auto& way : document.ways) {
         if (way.id != way_id) continue;
         for (const auto& tag : way.tags) {
-            if (tag.key == key) return tag.value;
+            if (tag.key == key) return std::string(tag.value);
         }
         return "<absent>";
     }

@@ -43,7 +43,7 @@ io::Node& node_of(io::Document& d, io::ElementId id) {
 std::vector<std::size_t> ways_of(const io::Document& d, const char* type) {
     std::vector<std::size_t> out;
     for (std::size_t w = 0; w < d.ways.size(); ++w)
-        if (const auto* t = d.ways[w].tag("osmAG:type"); t && *t == type) out.push_back(w);
+        if (const auto t = d.ways[w].tag("osmAG:type"); t && *t == type) out.push_back(w);
     return out;
 }
 

@@ -56,10 +56,10 @@ Diagnostics validate_document(const io::Document& document) {
 std::vector<std::size_t> ways_of_type(const io::Document& doc, const std::string& type, const char* area_type = nullptr) {
     std::vector<std::size_t> found;
     for (std::size_t i = 0; i < doc.ways.size(); ++i) {
-        const auto* t = doc.ways[i].tag("osmAG:type");
+        const auto t = doc.ways[i].tag("osmAG:type");
         if (!t || *t != type) continue;
         if (area_type) {
-            const auto* a = doc.ways[i].tag("osmAG:areaType");
+            const auto a = doc.ways[i].tag("osmAG:areaType");
             if (!a || *a != area_type) continue;
         }
         found.push_back(i);

@@ -63,11 +63,11 @@ Kind kind_of(const JosmFinding& f) {
     return geometry_tests.count(f.test) ? Kind::geometry : Kind::not_geometry;
 }
 
-std::vector<std::string> split_levels(const std::string* level) {
+std::vector<std::string> split_levels(std::optional<std::string_view> level) {
     std::vector<std::string> levels;
     if (!level) return levels;
     std::string part;
-    std::istringstream in(*level);
+    std::istringstream in{std::string(*level)};
     while (std::getline(in, part, ';')) levels.push_back(part);
     return levels;
 }
@@ -103,7 +103,7 @@ public:
         for (const auto& way : document_.ways) {
             if (way.deleted() || way.nodes.size() != line.size()) continue;
             std::map<std::string, std::string> way_tags;
-            for (const auto& tag : way.tags) way_tags[tag.key] = tag.value;
+            for (const auto& tag : way.tags) way_tags[std::string(tag.key)] = tag.value;
             if (way_tags != tags) continue;
             bool same = true;
             for (std::size_t i = 0; same && i < line.size(); ++i) {
@@ -145,7 +145,7 @@ public:
     }
 
     const osmag::io::Way& way(ElementId id) const { return *document_.find_way(id); }
-    bool is_osmag_element(ElementId way_id) const { return way(way_id).tag("osmAG:type") != nullptr; }
+    bool is_osmag_element(ElementId way_id) const { return way(way_id).tag("osmAG:type").has_value(); }
 
     /// Levels of the osmAG ways through a node; `known` false when one of them has none.
     std::set<std::string> levels_at(ElementId node, bool& known) const {

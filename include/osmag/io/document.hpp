@@ -13,6 +13,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "osmag/io/tag_list.hpp"
+
 namespace osmag::io {
 
 using ElementId = std::int64_t;
@@ -35,11 +37,6 @@ struct ElementRef {
 struct Attribute {
     std::string name;
     std::string value;  ///< the original text, unescaped
-};
-
-struct Tag {
-    std::string key;
-    std::string value;
 };
 
 /// A comment or an element this reader does not model, kept verbatim for writing back.
@@ -89,7 +86,7 @@ struct Element {
     /// The writer uses the text of id/lat/lon only while it still parses to the current
     /// numeric member, so edits of `id`, `lat`, `lon` win over stale text.
     std::vector<Attribute> attributes;
-    std::vector<Tag> tags;
+    TagList tags;
     std::vector<Extra> extras;    ///< comments / unknown children inside the element
     /// Child order as read. The writer skips slots whose index is out of range; children
     /// that no slot lists (added later) are written after the last slot of their kind, or,
@@ -103,8 +100,9 @@ struct Element {
     /// element is not part of the map. O(number of attributes).
     bool deleted() const noexcept;
 
-    /// Value of tag `key`, or nullptr. O(number of tags).
-    const std::string* tag(std::string_view key) const noexcept;
+    /// Value of the first tag `key` (a view of `tags`, valid until they change), or
+    /// nullopt. O(number of tags).
+    std::optional<std::string_view> tag(std::string_view key) const noexcept { return tags.find(key); }
     /// Sets (replaces or appends) tag `key`.
     void set_tag(std::string_view key, std::string_view value);
     /// Removes tag `key` (and its layout slot); returns whether it existed.
