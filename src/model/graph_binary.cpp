@@ -164,7 +164,6 @@ void AreaGraph::save(BinaryWriter& out) const {
     out.put_count(areas_.size());
     out.put_count(passages_.size());
     for (const auto& a : areas_) put_area(out, a);
-    for (const auto& p : passages_) put_passage(out, p);
     out.put_vector(roots_);
     out.put_vector(leaves_);
     out.put_size(depth_);
@@ -177,6 +176,12 @@ void AreaGraph::save(BinaryWriter& out) const {
     for (const auto& [floor, height] : floor_heights_) out.put<std::int32_t>(floor), out.put(height);
     out.put(default_floor_height_);
     out.put_vector(all_levels_);
+}
+
+void AreaGraph::save_passage_tables(BinaryWriter& out) const {
+    out.put_count(areas_.size());
+    out.put_count(passages_.size());
+    for (const auto& p : passages_) put_passage(out, p);
     save_nodes(out);
 }
 
@@ -193,17 +198,27 @@ void AreaGraph::save_nodes(BinaryWriter& out) const {
     out.put_bools(node_valid_);
 }
 
-void AreaGraph::load_nodes(BinaryReader& in) {
-    node_ids_ = in.get_vector<io::ElementId>("node ids");
-    node_points_ = in.get_vector<LocalPoint>("node points");
-    node_valid_ = in.get_bools("node flags");
-    if (node_points_.size() != node_ids_.size() || node_valid_.size() != node_ids_.size())
+AreaGraph::PassageTables AreaGraph::read_passage_tables(BinaryReader& in, std::size_t ways) {
+    PassageTables t;
+    const std::size_t area_count = in.get_count("areas"), passage_count = in.get_count("passages");
+    if (area_count >= no_index || passage_count >= no_index) in.fail("too many elements");
+    t.areas = static_cast<std::uint32_t>(area_count);
+    const auto passages = static_cast<std::uint32_t>(passage_count);
+    reserve_huge(t.passages, passages);
+    for (PassageIndex p = 0; p < passages; ++p) t.passages.push_back(get_passage(in, p, t.areas, ways));
+    t.node_ids = in.get_vector<io::ElementId>("node ids");
+    t.node_points = in.get_vector<LocalPoint>("node points");
+    t.node_valid = in.get_bools("node flags");
+    if (t.node_points.size() != t.node_ids.size() || t.node_valid.size() != t.node_ids.size())
         in.fail("node tables of different sizes");
-    for (std::size_t i = 0; i < node_points_.size(); ++i)
-        if (node_valid_[i]) in.check_point(node_points_[i].x, node_points_[i].y, "node point");
+    for (std::size_t i = 0; i < t.node_points.size(); ++i)
+        if (t.node_valid[i]) in.check_point(t.node_points[i].x, t.node_points[i].y, "node point");
+    in.expect_end();
+    return t;
 }
 
-AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
+AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document,
+                          const std::function<PassageTables()>& passage_tables) {
     AreaGraph g;
     g.document_ = &document;
     const double lat = in.get<double>("origin"), lon = in.get<double>("origin");
@@ -217,8 +232,6 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
     const auto areas = static_cast<std::uint32_t>(area_count), passages = static_cast<std::uint32_t>(passage_count);
     reserve_huge(g.areas_, areas);
     for (AreaIndex a = 0; a < areas; ++a) g.areas_.push_back(get_area(in, a, areas, passages, document.ways.size()));
-    reserve_huge(g.passages_, passages);
-    for (PassageIndex p = 0; p < passages; ++p) g.passages_.push_back(get_passage(in, p, areas, document.ways.size()));
     g.roots_ = in.get_vector<AreaIndex>("roots");
     g.leaves_ = in.get_vector<AreaIndex>("leaves");
     in.check_indices(g.roots_, areas, "root");
@@ -248,8 +261,14 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document) {
     g.all_levels_ = in.get_vector<double>("all levels");
     for (const double level : g.all_levels_)
         if (!(std::abs(level) <= 1e6)) in.fail("level out of range");
-    g.load_nodes(in);
     in.expect_end();
+    PassageTables tables = passage_tables();
+    if (tables.areas != areas || tables.passages.size() != passages)
+        in.fail("the passage tables were saved with another graph");
+    g.passages_ = std::move(tables.passages);
+    g.node_ids_ = std::move(tables.node_ids);
+    g.node_points_ = std::move(tables.node_points);
+    g.node_valid_ = std::move(tables.node_valid);
     // Planning needs no index: they are built when something first looks an element up.
     g.index_once_ = std::make_unique<std::once_flag>();
     return g;

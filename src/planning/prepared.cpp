@@ -318,6 +318,10 @@ void Planner::save_prepared(const std::string& path, const std::string& source_m
     impl_->graph->save(out);
     out.end_section(opened);
     file.flush();
+    opened = out.begin_section("GPAS");
+    impl_->graph->save_passage_tables(out);
+    out.end_section(opened);
+    file.flush();
     impl_->save(out, [&file] { file.flush(); });
     file.finish();
 }

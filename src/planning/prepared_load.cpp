@@ -227,8 +227,9 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
 }
 
 // The graph and the search tables are read on this thread; beside them, on a second one,
-// the checksums (the payload's, the source map's), the document's ways, the cells, and,
-// once this thread has the cost tables, the point index. Every section is checked on its
+// the graph's passages and node tables (first: the graph waits for them), the checksums
+// (the payload's, the source map's), the document's ways, the cells, and, once this
+// thread has the cost tables, the point index. Every section is checked on its
 // own (bounds, indices), so reading before the checksum is known is safe; a checksum
 // mismatch is reported in preference to what it caused.
 PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& path,
@@ -243,11 +244,12 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     out.map->path = path;
     Planner planner;
     PlannerCore& core = *planner.impl_;
-    std::optional<BinaryReader> document, graph;
+    std::optional<BinaryReader> document, graph, passage_tables;
     std::optional<PreparedSections> sections;
     try {
         document = payload.section("DOCU");
         graph = payload.section("GRPH");
+        passage_tables = payload.section("GPAS");
         sections = PreparedSections{payload.section("COST"), payload.section("PGRF"), payload.section("LAND"),
                                     payload.section("HIER"), payload.section("CELL"), payload.section("STAT")};
         payload.expect_end();
@@ -263,8 +265,18 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     // small map the hand-over costs more than the index: about 0.1 ms of the real map's 0.8).
     std::promise<bool> locate_beside;
     bool located_beside = false;
+    // Set by the side first, failure included: the graph's load waits for it.
+    std::promise<model::AreaGraph::PassageTables> passages_read;
+    auto passages_future = passages_read.get_future();
     auto side = std::async(std::launch::async, [&, tables = locate_beside.get_future()]() mutable {
         const HugePageAdvice side_advice(options.huge_pages);
+        try {
+            passages_read.set_value(model::AreaGraph::read_passage_tables(*passage_tables, out.map->document.ways.size()));
+        } catch (...) {
+            passages_read.set_exception(std::current_exception());
+            throw;
+        }
+        file.release(*passage_tables);
         const char* payload_bytes = file.data() + prepared_prefix_size;
         if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
             throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
@@ -277,7 +289,8 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     });
     std::exception_ptr failed;
     try {
-        out.map->graph = model::AreaGraph::load(*graph, out.map->document);
+        out.map->graph =
+            model::AreaGraph::load(*graph, out.map->document, [&passages_future] { return passages_future.get(); });
         file.release(*graph);
         core.load_costs(*sections);
         file.release(sections->costs);

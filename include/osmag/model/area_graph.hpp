@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -203,14 +204,32 @@ public:
     /// Floor-to-floor height used for integer floor `floor`.
     double floor_height(int floor) const;
 
-    /// The graph as the prepared planner file holds it (planning/prepared.hpp): everything
-    /// but the document, which the caller stores (Area::way and Passage::way index its
-    /// ways). O(size).
+    /// The passages and the node tables as a prepared planner file holds them apart from
+    /// the rest of the graph, so that a loader can read them on a second thread.
+    struct PassageTables {
+        std::uint32_t areas = 0;  ///< the number of areas they were saved with
+        std::vector<Passage> passages;
+        std::vector<io::ElementId> node_ids;
+        std::vector<LocalPoint> node_points;
+        std::vector<bool> node_valid;
+    };
+
+    /// The graph as the prepared planner file holds it (planning/prepared.hpp), in two
+    /// parts: save() everything but the passages and the node tables, save_passage_tables()
+    /// those; not the document, which the caller stores (Area::way and Passage::way index
+    /// its ways). O(size).
     void save(BinaryWriter& out) const;
+    void save_passage_tables(BinaryWriter& out) const;
+    /// Reads what save_passage_tables() wrote, for a document of `ways` ways. Every index
+    /// is checked against its bound (ArchiveError). Thread-safe. O(size).
+    static PassageTables read_passage_tables(BinaryReader& in, std::size_t ways);
     /// Reads what save() wrote, for `document` (its ways as when saved; it must outlive the
-    /// graph). Every index is checked against its bound: a corrupt file throws
-    /// ArchiveError. The id and name indexes are rebuilt. O(size).
-    static AreaGraph load(BinaryReader& in, const io::Document& document);
+    /// graph), then takes the other part from `passage_tables` (called once, when the rest
+    /// is read: it may wait for another thread's read_passage_tables), checked against the
+    /// rest. Every index is checked against its bound: a corrupt file throws ArchiveError.
+    /// The id and name indexes are built when first used. O(size).
+    static AreaGraph load(BinaryReader& in, const io::Document& document,
+                          const std::function<PassageTables()>& passage_tables);
 
 private:
     friend class GraphBuilder;
@@ -240,7 +259,6 @@ private:
     std::vector<io::ElementId> node_ids_;   ///< only in a loaded graph, for save()
 
     void save_nodes(BinaryWriter& out) const;
-    void load_nodes(BinaryReader& in);
     /// The indexes of a loaded graph, once, on first use (thread-safe).
     void ensure_indexes() const;
     void index_elements() const;

@@ -19,7 +19,7 @@
 namespace osmag::planning {
 
 /// The layout version this osmag writes and reads; any other is refused.
-inline constexpr std::uint32_t prepared_format_version = 5;  // 2: robots with a radius; 3: no build times; 4: edge runs; 5: packed tags
+inline constexpr std::uint32_t prepared_format_version = 6;  // 2: robots with a radius; 3: no build times; 4: edge runs; 5: packed tags; 6: GPAS
 
 /// A file that cannot serve as this planner, and why.
 class PreparedError : public std::runtime_error {
