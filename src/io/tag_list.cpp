@@ -32,21 +32,6 @@ TagList::TagList(std::initializer_list<TagView> tags) {
     for (const TagView& tag : tags) push_back(tag);
 }
 
-std::uint32_t TagList::word(std::size_t k) const noexcept {
-    std::uint32_t value;
-    std::memcpy(&value, packed_.data() + 4 * k, 4);
-    return value;
-}
-
-std::size_t TagList::size() const noexcept { return packed_.empty() ? 0 : word(0); }
-
-std::string_view TagList::piece(std::size_t k) const noexcept {
-    const std::size_t begin = k == 0 ? 0 : word(k), end = word(k + 1);
-    return std::string_view(packed_).substr(text_begin() + begin, end - begin);
-}
-
-TagView TagList::operator[](std::size_t i) const noexcept { return {piece(2 * i), piece(2 * i + 1)}; }
-
 TagView TagList::at(std::size_t i) const {
     if (i >= size()) throw std::out_of_range("tag " + std::to_string(i) + " of " + std::to_string(size()));
     return (*this)[i];
@@ -94,18 +79,6 @@ void TagList::set_value(std::size_t i, std::string_view value) {
 void TagList::erase(std::size_t i) { rebuild(i, nullptr); }
 
 void TagList::shrink_to_fit() { packed_.shrink_to_fit(); }
-
-std::optional<std::size_t> TagList::position(std::string_view key) const noexcept {
-    const std::size_t n = size();
-    for (std::size_t i = 0; i < n; ++i)
-        if (piece(2 * i) == key) return i;
-    return std::nullopt;
-}
-
-std::optional<std::string_view> TagList::find(std::string_view key) const noexcept {
-    if (const auto i = position(key)) return piece(2 * *i + 1);
-    return std::nullopt;
-}
 
 TagList TagList::from_packed(std::string packed) {
     TagList list;

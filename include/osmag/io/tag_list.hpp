@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <iterator>
 #include <optional>
@@ -84,10 +85,10 @@ public:
     TagList() = default;
     TagList(std::initializer_list<TagView> tags);
 
-    std::size_t size() const noexcept;
+    std::size_t size() const noexcept { return packed_.empty() ? 0 : word(0); }
     bool empty() const noexcept { return size() == 0; }
     /// Precondition: i < size().
-    TagView operator[](std::size_t i) const noexcept;
+    TagView operator[](std::size_t i) const noexcept { return {piece(2 * i), piece(2 * i + 1)}; }
     /// Throws std::out_of_range when i >= size().
     TagView at(std::size_t i) const;
     TagView front() const noexcept { return (*this)[0]; }
@@ -109,9 +110,24 @@ public:
     void shrink_to_fit();
 
     /// The value of the first tag with `key`, or nullopt. O(size).
-    std::optional<std::string_view> find(std::string_view key) const noexcept;
-    /// The position of the first tag with `key`, or nullopt. O(size).
-    std::optional<std::size_t> position(std::string_view key) const noexcept;
+    std::optional<std::string_view> find(std::string_view key) const noexcept {
+        if (const auto i = position(key)) return piece(2 * *i + 1);
+        return std::nullopt;
+    }
+    /// The position of the first tag with `key`, or nullopt. O(size). Inline: cost models
+    /// look tags up for every segment a query measures.
+    std::optional<std::size_t> position(std::string_view key) const noexcept {
+        const std::size_t n = size();
+        if (n == 0) return std::nullopt;
+        const char* text = packed_.data() + text_begin();
+        std::uint32_t begin = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t key_end = word(1 + 2 * i);
+            if (key_end - begin == key.size() && key.compare(0, key.size(), text + begin, key.size()) == 0) return i;
+            begin = word(2 + 2 * i);
+        }
+        return std::nullopt;
+    }
 
     /// The block itself (count, ends, characters; host byte order), for the prepared file.
     const std::string& packed() const noexcept { return packed_; }
@@ -127,9 +143,17 @@ private:
     // the first character, then the characters. Empty: no bytes at all.
     std::string packed_;
 
-    std::uint32_t word(std::size_t k) const noexcept;
+    std::uint32_t word(std::size_t k) const noexcept {
+        std::uint32_t value;
+        std::memcpy(&value, packed_.data() + 4 * k, 4);
+        return value;
+    }
     std::size_t text_begin() const noexcept { return 4 + 8 * size(); }
-    std::string_view piece(std::size_t k) const noexcept;  ///< key (even k) or value (odd k)
+    /// Key (even k) or value (odd k) number k / 2.
+    std::string_view piece(std::size_t k) const noexcept {
+        const std::size_t begin = k == 0 ? 0 : word(k), end = word(k + 1);
+        return std::string_view(packed_).substr(text_begin() + begin, end - begin);
+    }
     /// The list rebuilt with tag `changed` left out (value null) or its value replaced.
     void rebuild(std::size_t changed, const std::string_view* value);
 };
