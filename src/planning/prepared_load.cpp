@@ -270,16 +270,18 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     auto passages_future = passages_read.get_future();
     auto side = std::async(std::launch::async, [&, tables = locate_beside.get_future()]() mutable {
         const HugePageAdvice side_advice(options.huge_pages);
+        std::exception_ptr passages_failed;
         try {
             passages_read.set_value(model::AreaGraph::read_passage_tables(*passage_tables, out.map->document.ways.size()));
+            file.release(*passage_tables);
         } catch (...) {
-            passages_read.set_exception(std::current_exception());
-            throw;
+            passages_failed = std::current_exception();
+            passages_read.set_exception(passages_failed);
         }
-        file.release(*passage_tables);
         const char* payload_bytes = file.data() + prepared_prefix_size;
         if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
             throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
+        if (passages_failed) std::rethrow_exception(passages_failed);
         if (!source.empty()) check_source(path, out.info, source);
         read_document_ways(*document, out.map->document);
         file.release(*document);

@@ -103,6 +103,17 @@ PreparedError::Kind refusal(const std::string& path, const planning::LoadPrepare
     return PreparedError::Kind::unreadable;
 }
 
+/// What loading `path` throws (fails when it loads).
+std::string refusal_message(const std::string& path, const planning::LoadPreparedOptions& options = {}) {
+    try {
+        planning::Planner::load_prepared(path, options);
+    } catch (const PreparedError& e) {
+        return e.what();
+    }
+    FAIL("loaded " << path);
+    return {};
+}
+
 /// A prepared file of the 2 × 2 × 3 generated grid (pedestrian), with its source map.
 struct SmallPrepared {
     std::string map_path = generated_map({2, 2, 3}, "small.osm");
@@ -253,6 +264,26 @@ TEST_CASE("prepared planner: refusals name their kind", "[planning][prepared]") 
         CHECK(refusal(dir + "/changed.osmagp") == PreparedError::Kind::corrupt);
         write_bytes(dir + "/longer.osmagp", bytes + "x");
         CHECK(refusal(dir + "/longer.osmagp") == PreparedError::Kind::corrupt);
+    }
+    SECTION("the passage tables changed") {
+        // GPAS, read on the loader's second thread: its area count (the first u32 after
+        // the tag and the u64 length) no longer the graph's, or its passage count absurd.
+        const std::size_t gpas = bytes.find("GPAS");
+        REQUIRE(gpas != std::string::npos);
+        planning::LoadPreparedOptions unchecked;
+        unchecked.verify_checksum = false;
+        std::string other_graph = bytes;
+        ++other_graph[gpas + 12];
+        write_bytes(dir + "/gpas.osmagp", other_graph);
+        CHECK_THAT(refusal_message(dir + "/gpas.osmagp"), Catch::Contains("checksum mismatch"));
+        CHECK_THAT(refusal_message(dir + "/gpas.osmagp", unchecked),
+                   Catch::Contains("the passage tables were saved with another graph"));
+        std::string absurd = bytes;
+        for (std::size_t k = 16; k < 20; ++k) absurd[gpas + k] = '\xff';
+        write_bytes(dir + "/gpas.osmagp", absurd);
+        // The checksum is reported in preference to what the damage caused.
+        CHECK_THAT(refusal_message(dir + "/gpas.osmagp"), Catch::Contains("checksum mismatch"));
+        CHECK_THAT(refusal_message(dir + "/gpas.osmagp", unchecked), Catch::Contains("section GPAS: truncated"));
     }
     SECTION("another format version") {
         std::string other = bytes;
