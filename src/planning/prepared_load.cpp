@@ -78,6 +78,29 @@ struct PreparedLoader {
 
 namespace {
 
+/// What the loader's second thread reads (PreparedLoader::load): the graph's passage
+/// tables first (`passages_read` is set on every path: the graph's load waits for it),
+/// then the checksums, the document's ways and the cells, and, when `tables_read` says
+/// so, the point index.
+struct BesideLoad {
+    const MappedFile& file;
+    const std::string& path;
+    const LoadPreparedOptions& options;
+    const std::string& source;  ///< the source map to checksum, or empty
+    PreparedPlanner& out;
+    PlannerCore& core;
+    BinaryReader& document;
+    BinaryReader& passage_tables;
+    PreparedSections& sections;
+    std::promise<model::AreaGraph::PassageTables>& passages_read;
+
+    void run(std::future<bool> tables_read);
+};
+
+}  // namespace
+
+namespace {
+
 using Kind = PreparedError::Kind;
 
 /// From this many areas the point index is built beside the search tables (PreparedLoader).
@@ -226,6 +249,29 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
     return PreparedLoader::load(file, name, options);
 }
 
+void BesideLoad::run(std::future<bool> tables_read) {
+    const HugePageAdvice side_advice(options.huge_pages);
+    std::exception_ptr passages_failed;
+    try {
+        passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, out.map->document.ways.size()));
+        file.release(passage_tables);
+    } catch (...) {
+        passages_failed = std::current_exception();
+        passages_read.set_exception(passages_failed);
+    }
+    // Damage is reported as the checksum's, whatever it caused.
+    const char* payload_bytes = file.data() + prepared_prefix_size;
+    if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
+        throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
+    if (passages_failed) std::rethrow_exception(passages_failed);
+    if (!source.empty()) check_source(path, out.info, source);
+    read_document_ways(document, out.map->document);
+    file.release(document);
+    core.cells.read(sections.cells);
+    file.release(sections.cells);
+    if (tables_read.get()) core.locator.build(core.passages);
+}
+
 // The graph and the search tables are read on this thread; beside them, on a second one,
 // the graph's passages and node tables (first: the graph waits for them), the checksums
 // (the payload's, the source map's), the document's ways, the cells, and, once this
@@ -268,27 +314,9 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     // Set by the side first, failure included: the graph's load waits for it.
     std::promise<model::AreaGraph::PassageTables> passages_read;
     auto passages_future = passages_read.get_future();
-    auto side = std::async(std::launch::async, [&, tables = locate_beside.get_future()]() mutable {
-        const HugePageAdvice side_advice(options.huge_pages);
-        std::exception_ptr passages_failed;
-        try {
-            passages_read.set_value(model::AreaGraph::read_passage_tables(*passage_tables, out.map->document.ways.size()));
-            file.release(*passage_tables);
-        } catch (...) {
-            passages_failed = std::current_exception();
-            passages_read.set_exception(passages_failed);
-        }
-        const char* payload_bytes = file.data() + prepared_prefix_size;
-        if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
-            throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
-        if (passages_failed) std::rethrow_exception(passages_failed);
-        if (!source.empty()) check_source(path, out.info, source);
-        read_document_ways(*document, out.map->document);
-        file.release(*document);
-        core.cells.read(sections->cells);
-        file.release(sections->cells);
-        if (tables.get()) core.locator.build(core.passages);
-    });
+    BesideLoad beside{file, path, options, source, out, core, *document, *passage_tables, *sections, passages_read};
+    auto side = std::async(std::launch::async,
+                           [&beside, tables = locate_beside.get_future()]() mutable { beside.run(std::move(tables)); });
     std::exception_ptr failed;
     try {
         out.map->graph =

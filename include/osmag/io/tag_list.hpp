@@ -63,9 +63,13 @@ public:
         friend difference_type operator-(const const_iterator& a, const const_iterator& b) noexcept {
             return static_cast<difference_type>(a.index_) - static_cast<difference_type>(b.index_);
         }
-        friend bool operator==(const const_iterator& a, const const_iterator& b) noexcept { return a.index_ == b.index_; }
-        friend bool operator!=(const const_iterator& a, const const_iterator& b) noexcept { return a.index_ != b.index_; }
-        friend bool operator<(const const_iterator& a, const const_iterator& b) noexcept { return a.index_ < b.index_; }
+        friend bool operator==(const const_iterator& a, const const_iterator& b) noexcept {
+            return a.index_ == b.index_;
+        }
+        friend bool operator!=(const const_iterator& a, const const_iterator& b) noexcept { return !(a == b); }
+        friend bool operator<(const const_iterator& a, const const_iterator& b) noexcept {
+            return a.index_ < b.index_;
+        }
         friend bool operator>(const const_iterator& a, const const_iterator& b) noexcept { return b < a; }
         friend bool operator<=(const const_iterator& a, const const_iterator& b) noexcept { return !(b < a); }
         friend bool operator>=(const const_iterator& a, const const_iterator& b) noexcept { return !(a < b); }

@@ -18,8 +18,9 @@
 
 namespace osmag::planning {
 
-/// The layout version this osmag writes and reads; any other is refused.
-inline constexpr std::uint32_t prepared_format_version = 6;  // 2: robots with a radius; 3: no build times; 4: edge runs; 5: packed tags; 6: GPAS
+/// The layout version this osmag writes and reads; any other is refused (2: robots with a
+/// radius; 3: no build times; 4: edge runs; 5: packed tags; 6: the passages in GPAS).
+inline constexpr std::uint32_t prepared_format_version = 6;
 
 /// A file that cannot serve as this planner, and why.
 class PreparedError : public std::runtime_error {
