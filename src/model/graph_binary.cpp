@@ -1,5 +1,6 @@
-// AreaGraph::save / load: the graph in the prepared planner file (planning/prepared.hpp).
-// Field by field in declaration order; every index read is checked against its bound.
+// AreaGraph::save / load: the graph in the prepared planner file (planning/prepared.hpp),
+// in two parts (the passages and node tables apart, for a loader's second thread). Field
+// by field in declaration order; every index read is checked against its bound.
 #include <cmath>
 
 #include "osmag/core/binary.hpp"

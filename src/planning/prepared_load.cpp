@@ -79,8 +79,7 @@ struct PreparedLoader {
 namespace {
 
 /// What the loader's second thread reads (PreparedLoader::load): the graph's passage
-/// tables first (`passages_read` is set on every path: the graph's load waits for it),
-/// then the checksums, the document's ways and the cells, and, when `tables_read` says
+/// tables first on a large map, then the checksums, the document's ways and the cells, and, when `tables_read` says
 /// so, the point index.
 struct BesideLoad {
     const MappedFile& file;
@@ -92,7 +91,9 @@ struct BesideLoad {
     BinaryReader& document;
     BinaryReader& passage_tables;
     PreparedSections& sections;
+    /// Set on every path when `read_passages`: the graph's load waits for it.
     std::promise<model::AreaGraph::PassageTables>& passages_read;
+    bool read_passages;
 
     void run(std::future<bool> tables_read);
 };
@@ -105,6 +106,9 @@ using Kind = PreparedError::Kind;
 
 /// From this many areas the point index is built beside the search tables (PreparedLoader).
 constexpr std::size_t locate_beside_areas = 10000;
+/// From a passage section this large it is read beside the areas; a smaller one (the real
+/// map's: 60 KB) costs less to read than to wait for from the second thread.
+constexpr std::size_t passages_beside_bytes = std::size_t{1} << 20;
 
 template <class T>
 T read_at(const char* data, std::size_t offset) {
@@ -252,12 +256,14 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
 void BesideLoad::run(std::future<bool> tables_read) {
     const HugePageAdvice side_advice(options.huge_pages);
     std::exception_ptr passages_failed;
-    try {
-        passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, out.map->document.ways.size()));
-        file.release(passage_tables);
-    } catch (...) {
-        passages_failed = std::current_exception();
-        passages_read.set_exception(passages_failed);
+    if (read_passages) {
+        try {
+            passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, out.map->document.ways.size()));
+            file.release(passage_tables);
+        } catch (...) {
+            passages_failed = std::current_exception();
+            passages_read.set_exception(passages_failed);
+        }
     }
     // Damage is reported as the checksum's, whatever it caused.
     const char* payload_bytes = file.data() + prepared_prefix_size;
@@ -311,16 +317,21 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
     // small map the hand-over costs more than the index: about 0.1 ms of the real map's 0.8).
     std::promise<bool> locate_beside;
     bool located_beside = false;
-    // Set by the side first, failure included: the graph's load waits for it.
     std::promise<model::AreaGraph::PassageTables> passages_read;
     auto passages_future = passages_read.get_future();
-    BesideLoad beside{file, path, options, source, out, core, *document, *passage_tables, *sections, passages_read};
+    const bool passages_beside = passage_tables->size() >= passages_beside_bytes;
+    BesideLoad beside{file,      path,           options,  source,        out, core, *document, *passage_tables,
+                      *sections, passages_read, passages_beside};
     auto side = std::async(std::launch::async,
                            [&beside, tables = locate_beside.get_future()]() mutable { beside.run(std::move(tables)); });
     std::exception_ptr failed;
     try {
-        out.map->graph =
-            model::AreaGraph::load(*graph, out.map->document, [&passages_future] { return passages_future.get(); });
+        out.map->graph = model::AreaGraph::load(*graph, out.map->document, [&] {
+            if (passages_beside) return passages_future.get();
+            auto tables = model::AreaGraph::read_passage_tables(*passage_tables, out.map->document.ways.size());
+            file.release(*passage_tables);
+            return tables;
+        });
         file.release(*graph);
         core.load_costs(*sections);
         file.release(sections->costs);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <random>
 
@@ -224,6 +225,22 @@ TEST_CASE("prepared planner: a map of ten thousand areas loads back query for qu
         located += a.found ? 1 : 0;
     }
     CHECK(located > 9000);
+    // Its passage section (GPAS) is large enough to be read on the second thread, whose
+    // failure is reported as the checksum's when the checksum is checked.
+    const std::string bytes = file_bytes(file);
+    const std::size_t gpas = bytes.find("GPAS");
+    REQUIRE(gpas != std::string::npos);
+    std::uint64_t length = 0;
+    std::memcpy(&length, bytes.data() + gpas + 4, sizeof length);
+    REQUIRE(length >= (std::uint64_t{1} << 20));  // prepared_load.cpp: passages_beside_bytes
+    std::string absurd = bytes;
+    for (std::size_t k = 16; k < 20; ++k) absurd[gpas + k] = '\xff';
+    const std::string damaged = test::temp_dir() + "/ten-thousand-damaged.osmagp";
+    write_bytes(damaged, absurd);
+    CHECK_THAT(refusal_message(damaged), Catch::Contains("checksum mismatch"));
+    planning::LoadPreparedOptions unchecked;
+    unchecked.verify_checksum = false;
+    CHECK_THAT(refusal_message(damaged, unchecked), Catch::Contains("section GPAS: truncated"));
 }
 
 TEST_CASE("prepared planner: preparing a map twice gives the same file", "[planning][prepared]") {
