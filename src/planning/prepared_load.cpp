@@ -107,7 +107,7 @@ using Kind = PreparedError::Kind;
 /// From this many areas the point index is built beside the search tables (PreparedLoader).
 constexpr std::size_t locate_beside_areas = 10000;
 /// From a passage section this large it is read beside the areas; a smaller one (the real
-/// map's: 60 KB) costs less to read than to wait for from the second thread.
+/// map's: 166 KB) costs less to read than to wait for from the second thread.
 constexpr std::size_t passages_beside_bytes = std::size_t{1} << 20;
 
 template <class T>
