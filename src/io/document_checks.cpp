@@ -9,14 +9,6 @@ namespace {
 
 std::string ref(ElementType type, ElementId id) { return ElementRef{type, id}.str(); }
 
-bool same_tags(const Element& a, const Element& b) {
-    if (a.tags.size() != b.tags.size()) return false;
-    for (std::size_t i = 0; i < a.tags.size(); ++i) {
-        if (a.tags[i].key != b.tags[i].key || a.tags[i].value != b.tags[i].value) return false;
-    }
-    return true;
-}
-
 bool same_members(const Relation& a, const Relation& b) {
     if (a.members.size() != b.members.size()) return false;
     for (std::size_t m = 0; m < a.members.size(); ++m) {
@@ -49,13 +41,13 @@ private:
         for (const Way& way : doc_.ways) {
             const Way& first = *doc_.find_way(way.id);
             if (&first == &way) continue;
-            const bool same = first.nodes == way.nodes && same_tags(first, way);
+            const bool same = first.nodes == way.nodes && first.tags == way.tags;
             duplicate(ElementType::way, first, way, same, same ? "the same nodes and tags" : "different nodes or tags");
         }
         for (const Relation& relation : doc_.relations) {
             const Relation& first = *doc_.find_relation(relation.id);
             if (&first == &relation) continue;
-            const bool same = same_tags(first, relation) && same_members(first, relation);
+            const bool same = first.tags == relation.tags && same_members(first, relation);
             duplicate(ElementType::relation, first, relation, same,
                       same ? "the same members and tags" : "different members or tags");
         }

@@ -61,7 +61,7 @@ void TagList::push_back(TagView tag) {
 void TagList::rebuild(std::size_t changed, const std::string_view* value) {
     TagList next;
     const std::size_t n = size();
-    next.reserve(n, packed_.size());
+    next.reserve(n, packed_.size() - text_begin());  // the characters: no room left over
     for (std::size_t i = 0; i < n; ++i) {
         if (i != changed) next.push_back((*this)[i]);
         else if (value) next.push_back({(*this)[i].key, *value});

@@ -14,13 +14,6 @@ namespace {
 using io::ElementId;
 using IdMap = std::unordered_map<ElementId, ElementId>;
 
-bool same_tags(const io::Element& a, const io::Element& b) {
-    if (a.tags.size() != b.tags.size()) return false;
-    for (std::size_t k = 0; k < a.tags.size(); ++k)
-        if (a.tags[k].key != b.tags[k].key || a.tags[k].value != b.tags[k].value) return false;
-    return true;
-}
-
 ElementId mapped(const IdMap& map, ElementId id) {
     const auto found = map.find(id);
     return found == map.end() ? id : found->second;
@@ -68,7 +61,7 @@ private:
         io::Document& doc = out_.document;
         for (const auto& n : input.document->nodes) {
             const auto* there = doc.find_node(n.id);
-            if (there && there->lat == n.lat && there->lon == n.lon && same_tags(*there, n)) {
+            if (there && there->lat == n.lat && there->lon == n.lon && there->tags == n.tags) {
                 ++out_.report.shared_nodes;
                 continue;
             }
@@ -83,7 +76,7 @@ private:
             io::Way copy = w;
             for (auto& id : copy.nodes) id = mapped(nodes, id);
             const auto* there = doc.find_way(w.id);
-            if (there && there->nodes == copy.nodes && same_tags(*there, copy)) {
+            if (there && there->nodes == copy.nodes && there->tags == copy.tags) {
                 ++out_.report.shared_ways;
                 added.push_back(npos);
                 continue;
@@ -108,7 +101,7 @@ private:
                 if (m.type == io::ElementType::node) m.ref = mapped(nodes, m.ref);
                 else if (m.type == io::ElementType::way) m.ref = mapped(ways, m.ref);
             const auto* there = doc.find_relation(r.id);
-            if (there && same_tags(*there, copy) && there->members.size() == copy.members.size() &&
+            if (there && there->tags == copy.tags && there->members.size() == copy.members.size() &&
                 std::equal(copy.members.begin(), copy.members.end(), there->members.begin(),
                            [](const io::Member& a, const io::Member& b) {
                                return a.type == b.type && a.ref == b.ref && a.role == b.role;
