@@ -102,14 +102,26 @@ std::array<double, 3> checked_place(const model::Map& map, std::array<double, 3>
     return values;
 }
 
-py::array_t<double> points_array(const std::vector<model::LocalPoint>& points) {
-    py::array_t<double> array({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+namespace {
+
+py::array_t<double> points_array(const model::LocalPoint* points, std::size_t count) {
+    py::array_t<double> array({static_cast<py::ssize_t>(count), py::ssize_t{2}});
     auto view = array.mutable_unchecked<2>();
-    for (std::size_t k = 0; k < points.size(); ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
         view(k, 0) = points[k].x;
         view(k, 1) = points[k].y;
     }
     return array;
+}
+
+}  // namespace
+
+py::array_t<double> points_array(const std::vector<model::LocalPoint>& points) {
+    return points_array(points.data(), points.size());
+}
+
+py::array_t<double> points_array(const SharedArray<model::LocalPoint>& points) {
+    return points_array(points.data(), points.size());
 }
 
 py::dict tags_dict(const io::Element& element) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "osmag/core/diagnostic.hpp"
+#include "osmag/core/shared_array.hpp"
 #include "osmag/model/map.hpp"
 
 namespace osmag::python {
@@ -71,6 +72,7 @@ void check_level(const model::AreaGraph& graph, double level, const std::string&
 
 /// Points as a new (N, 2) float64 array.
 py::array_t<double> points_array(const std::vector<model::LocalPoint>& points);
+py::array_t<double> points_array(const SharedArray<model::LocalPoint>& points);
 /// The tags of an OSM element as a dict (in file order).
 py::dict tags_dict(const io::Element& element);
 /// Area / passage handles for indices (no_index → None).

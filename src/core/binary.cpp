@@ -191,13 +191,21 @@ void BinaryReader::check_indices(const std::vector<std::uint32_t>& indices, std:
             fail(std::string(what) + " " + std::to_string(v) + " out of range (" + std::to_string(bound) + ")");
 }
 
+void BinaryReader::align(std::size_t unit, const char* what) {
+    const std::size_t pad = (unit - (origin_ + offset_) % unit) % unit;
+    const char* at = get_bytes(pad, what);
+    for (std::size_t k = 0; k < pad; ++k)
+        if (at[k] != 0) fail(std::string("padding before ") + what + " is not zeros");
+}
+
 BinaryReader BinaryReader::section(const char (&tag)[5]) {
     need(12, tag);
     if (std::memcmp(data_ + offset_, tag, 4) != 0) fail(std::string("expected section ") + tag);
     offset_ += 4;
     const auto length = get<std::uint64_t>(tag);
     need(length, tag);
-    BinaryReader inner(data_ + offset_, static_cast<std::size_t>(length), context_ + " section " + tag);
+    BinaryReader inner(data_ + offset_, static_cast<std::size_t>(length), context_ + " section " + tag,
+                       origin_ + offset_, keeper_);
     offset_ += static_cast<std::size_t>(length);
     return inner;
 }

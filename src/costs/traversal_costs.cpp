@@ -179,6 +179,10 @@ public:
         if (store_paths_) c_.paths = std::make_shared<const std::vector<std::vector<LocalPoint>>>(std::move(paths_));
         explain_missing_pairs();
         if (options_.radius == 0 && result_->planners.size() == 1) result_->drop_planner(area_.polygon);
+        c_.crossing_points = SharedArray<LocalPoint>(std::move(points_));
+        c_.crossing_sites = SharedArray<Site>(std::move(sites_));
+        c_.matrix = SharedArray<double>(std::move(matrix_));
+        c_.reasons = SharedArray<std::uint8_t>(std::move(reasons_));
         return {std::move(result_), std::move(c_)};
     }
 
@@ -187,13 +191,13 @@ private:
         c_.area = area_.index;
         c_.passages = unique_passages(area_);
         n_ = c_.passages.size();
-        c_.crossing_points.resize(n_);
+        points_.resize(n_);
         c_.passage_status.assign(n_, {});
-        c_.matrix.assign(n_ * n_, std::numeric_limits<double>::infinity());
+        matrix_.assign(n_ * n_, std::numeric_limits<double>::infinity());
         store_paths_ = n_ <= options_.store_paths_max_passages;
         if (store_paths_) paths_.assign(n_ * n_, {});
-        c_.reasons.assign(n_ * n_, 0);
-        c_.crossing_sites.resize(n_);
+        reasons_.assign(n_ * n_, 0);
+        sites_.resize(n_);
         result_->site_planner.assign(n_, -1);
     }
 
@@ -228,27 +232,27 @@ private:
         const std::string passage_ref = passage.ref().str();
         if (passage.points.size() < 2) {
             c_.passage_status[i] = reason::passage_degenerate;
-            if (!passage.points.empty()) c_.crossing_points[i] = passage.points.front();
+            if (!passage.points.empty()) points_[i] = passage.points.front();
             add_problem(reason::passage_degenerate, Severity::warning,
                         "passage " + passage_ref + " has fewer than two points: it cannot be crossed",
                         {passage_ref, area_ref_});
             return;
         }
         Site site = crossing_site(passage.points);
-        c_.crossing_sites[i] = site;
-        c_.crossing_points[i] = site.approximate();
+        sites_[i] = site;
+        points_[i] = site.approximate();
         if (!polygon_.valid()) {
             c_.passage_status[i] = reason::degenerate_area;
             return;
         }
         if (polygon_.locate(site) == PointLocation::outside) site = snap_crossing(i, passage_ref);
         if (polygon_.locate(site) == PointLocation::outside) {
-            const double distance = nearest_on_ring(polygon_.ring(), c_.crossing_points[i]).distance;
+            const double distance = nearest_on_ring(polygon_.ring(), points_[i]).distance;
             c_.passage_status[i] = reason::passage_outside_area;
             add_problem(reason::passage_outside_area, Severity::warning,
                         "the crossing point of passage " + passage_ref + " is " + format_metres(distance) +
                             " m outside area " + describe(area_) + ": its pairs are unreachable",
-                        {passage_ref, area_ref_}, c_.crossing_points[i], {{"distance_m", distance}});
+                        {passage_ref, area_ref_}, points_[i], {{"distance_m", distance}});
             return;
         }
         if (options_.radius > 0) {
@@ -258,7 +262,7 @@ private:
                 add_problem(reason::passage_too_narrow, Severity::warning,
                             "passage " + passage_ref + " is " + format_metres(width) +
                                 " m wide, narrower than twice the radius: impassable",
-                            {passage_ref, area_ref_}, c_.crossing_points[i],
+                            {passage_ref, area_ref_}, points_[i],
                             {{"width_m", width}, {"radius_m", options_.radius}});
             }
         }
@@ -268,17 +272,17 @@ private:
     // the site as it is then.
     Site snap_crossing(std::size_t i, const std::string& passage_ref) {
         const auto& ring = polygon_.ring();
-        const auto nearest = nearest_on_ring(ring, c_.crossing_points[i]);
+        const auto nearest = nearest_on_ring(ring, points_[i]);
         const double distance = nearest.distance;
-        if (distance > options_.snap_distance) return c_.crossing_sites[i];
+        if (distance > options_.snap_distance) return sites_[i];
         // a + t (b − a) is exactly on the edge for t in [0, 1].
         const Site site = Site::on_segment(ring[nearest.edge], ring[(nearest.edge + 1) % ring.size()], nearest.t);
-        c_.crossing_sites[i] = site;
-        c_.crossing_points[i] = site.approximate();
+        sites_[i] = site;
+        points_[i] = site.approximate();
         add_problem("costs.crossing_point_snapped", Severity::info,
                     "the crossing point of passage " + passage_ref + " was " + format_metres(distance) +
                         " m outside area " + describe(area_) + ": moved onto its boundary",
-                    {passage_ref, area_ref_}, c_.crossing_points[i], {{"distance_m", distance}});
+                    {passage_ref, area_ref_}, points_[i], {{"distance_m", distance}});
         return site;
     }
 
@@ -308,11 +312,11 @@ private:
     }
 
     void assign_planner(std::size_t i) {
-        const Site at = Site::point(c_.crossing_points[i]);
+        const Site at = Site::point(points_[i]);
         for (std::size_t k = 0; k < result_->planners.size(); ++k) {
             if (result_->planners[k].locate(at) != PointLocation::outside) {
                 result_->site_planner[i] = static_cast<int>(k);
-                c_.crossing_sites[i] = at;
+                sites_[i] = at;
                 return;
             }
         }
@@ -321,7 +325,7 @@ private:
         add_problem(reason::passage_blocked, Severity::warning,
                     "passage " + passage.ref().str() + " cannot be reached by a robot of radius " +
                         format_metres(options_.radius) + " m in area " + describe(area_),
-                    {passage.ref().str(), area_ref_}, c_.crossing_points[i], {{"radius_m", options_.radius}});
+                    {passage.ref().str(), area_ref_}, points_[i], {{"radius_m", options_.radius}});
     }
 
     // All pairs of the crossing points planner k holds.
@@ -331,7 +335,7 @@ private:
         for (std::size_t i = 0; i < n_; ++i) {
             if (result_->site_planner[i] == static_cast<int>(k)) {
                 members.push_back(i);
-                sites.push_back(c_.crossing_sites[i]);
+                sites.push_back(sites_[i]);
             }
         }
         if (members.empty()) return;
@@ -342,7 +346,7 @@ private:
                 const auto& path = all[a * m + b];
                 if (!path) continue;
                 const std::size_t cell = members[a] * n_ + members[b];
-                c_.matrix[cell] = path->length;
+                matrix_[cell] = path->length;
                 if (store_paths_) paths_[cell] = path->points;
             }
         }
@@ -354,11 +358,11 @@ private:
         for (std::size_t i = 0; i < n_; ++i) {
             for (std::size_t j = 0; j < n_; ++j) {
                 const std::size_t cell = i * n_ + j;
-                if (!std::isinf(c_.matrix[cell])) continue;
+                if (!std::isinf(matrix_[cell])) continue;
                 const std::string& why = !c_.passage_status[i].empty()   ? c_.passage_status[i]
                                          : !c_.passage_status[j].empty() ? c_.passage_status[j]
                                                                          : not_connected_;
-                c_.reasons[cell] = reason_number(why);
+                reasons_[cell] = reason_number(why);
                 if (i < j && why == reason::not_connected) {
                     const auto& pi = graph_.passage(c_.passages[i]);
                     const auto& pj = graph_.passage(c_.passages[j]);
@@ -378,6 +382,11 @@ private:
     const std::string area_ref_;
     std::shared_ptr<AreaResult> result_;
     AreaCosts c_;
+    // c_'s arrays while they are filled (AreaCosts holds them immutable).
+    std::vector<LocalPoint> points_;
+    std::vector<Site> sites_;
+    std::vector<double> matrix_;
+    std::vector<std::uint8_t> reasons_;
     PolygonShortestPaths polygon_;
     std::size_t n_ = 0;
     bool store_paths_ = false;
@@ -502,7 +511,7 @@ const AreaCosts& TraversalCosts::of(AreaIndex area) const {
 
 std::vector<std::optional<geometry::PolygonPath>> TraversalCosts::from_point(AreaIndex area, LocalPoint point) const {
     const AreaResult& result = impl_->result_of(area);
-    const std::vector<Site>& sites = of(area).crossing_sites;
+    const auto& sites = of(area).crossing_sites;
     const std::size_t n = sites.size();
     std::vector<std::optional<geometry::PolygonPath>> paths(n);
     const Site from = Site::point(point);

@@ -13,7 +13,7 @@ namespace osmag::costs {
 
 namespace {
 
-void check_sites(const BinaryReader& in, const std::vector<Site>& sites) {
+void check_sites(const BinaryReader& in, const SharedArray<Site>& sites) {
     for (const auto& site : sites) {
         if (!(site.t >= 0.0 && site.t <= 1.0)) in.fail("site parameter outside [0, 1]");
         in.check_point(site.a.x, site.a.y, "site");
@@ -24,11 +24,11 @@ void check_sites(const BinaryReader& in, const std::vector<Site>& sites) {
 void put_costs(BinaryWriter& out, const AreaCosts& c) {
     out.put(c.area);
     out.put_vector(c.passages);
-    out.put_vector(c.crossing_points);
-    out.put_vector(c.crossing_sites);
+    out.put_shared(c.crossing_points);
+    out.put_shared(c.crossing_sites);
     out.put_strings(c.passage_status);
-    out.put_vector(c.matrix);
-    out.put_vector(c.reasons);
+    out.put_shared(c.matrix);
+    out.put_shared(c.reasons);
     out.put_diagnostics(c.problems);
     out.put_bool(c.paths != nullptr);
     if (c.paths) {
@@ -44,11 +44,11 @@ AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
     c.passages = in.get_vector<PassageIndex>("cost table passages");
     in.check_indices(c.passages, static_cast<std::uint32_t>(graph.passages().size()), "cost table passage");
     if (!is_unique_passages(c.passages, graph.area(c.area))) in.fail("cost table passages differ from the area's");
-    c.crossing_points = in.get_vector<LocalPoint>("crossing points");
-    c.crossing_sites = in.get_vector<Site>("crossing sites");
+    c.crossing_points = in.get_shared<LocalPoint>("crossing points");
+    c.crossing_sites = in.get_shared<Site>("crossing sites");
     c.passage_status = in.get_strings("passage status");
-    c.matrix = in.get_vector<double>("cost matrix");
-    c.reasons = in.get_vector<std::uint8_t>("reasons");
+    c.matrix = in.get_shared<double>("cost matrix");
+    c.reasons = in.get_shared<std::uint8_t>("reasons");
     const std::size_t n = c.passages.size();
     if (c.crossing_points.size() != n || c.crossing_sites.size() != n || c.passage_status.size() != n ||
         c.matrix.size() != n * n || c.reasons.size() != n * n)

@@ -275,20 +275,17 @@ struct ConvexCells::Impl {
     std::optional<std::vector<std::int32_t>> collect_cells(const HalfEdges& h, const std::vector<bool>& removed);
     bool build_dual_tree(const HalfEdges& h, const std::vector<bool>& removed,
                          const std::vector<std::int32_t>& cell_of);
-    void read(BinaryReader& in);
 };
 
-// The same arrays where queries read them: views into one block, with this at its start
-// (trivially destructible: the block is freed as raw memory).
+// The same arrays where queries read them: views into one block (ConvexCells::layout).
 struct ConvexCells::Layout {
     bool valid = false;
     ArrayView<LocalPoint> vertices;
-    ArrayView<std::uint32_t> cell_begin, cell_vertices;
     ArrayView<Box> boxes;
-    ArrayView<std::int32_t> parent;
-    ArrayView<std::uint32_t> depth;
     ArrayView<std::array<std::uint32_t, 2>> parent_edge;
-    ArrayView<std::uint32_t> edge_cell, sorted;
+    ArrayView<std::uint32_t> cell_begin, cell_vertices;
+    ArrayView<std::int32_t> parent;
+    ArrayView<std::uint32_t> depth, edge_cell, sorted;
 
     std::optional<std::uint32_t> vertex_index(LocalPoint p) const {
         const auto it = std::lower_bound(sorted.begin(), sorted.end(), p,
@@ -300,61 +297,91 @@ struct ConvexCells::Layout {
 
 namespace {
 
-template <class T>
-std::size_t padded_bytes(const std::vector<T>& values) {
-    return MonotonicArena::round_up(values.size() * sizeof(T));
+// A block holds the arrays in Layout's order, each from a multiple of 8 bytes (so that the
+// prepared file can hold the block as it is, and a loader view it in place).
+constexpr std::size_t block_alignment = 8;
+
+struct BlockOffsets {
+    std::size_t boxes, parent_edge, cell_begin, cell_vertices, parent, depth, edge_cell, sorted, end;
+};
+
+constexpr std::size_t padded(std::size_t bytes) { return MonotonicArena::round_up(bytes, block_alignment); }
+
+/// Where each array starts (vertices at 0) for n vertices, c cells and m cell vertices.
+BlockOffsets block_offsets(std::size_t n, std::size_t c, std::size_t m) {
+    BlockOffsets o{};
+    o.boxes = padded(n * sizeof(LocalPoint));
+    o.parent_edge = o.boxes + padded(c * sizeof(Box));
+    o.cell_begin = o.parent_edge + padded(c * sizeof(std::array<std::uint32_t, 2>));
+    o.cell_vertices = o.cell_begin + padded((c + 1) * sizeof(std::uint32_t));
+    o.parent = o.cell_vertices + padded(m * sizeof(std::uint32_t));
+    o.depth = o.parent + padded(c * sizeof(std::int32_t));
+    o.edge_cell = o.depth + padded(c * sizeof(std::uint32_t));
+    o.sorted = o.edge_cell + padded(n * sizeof(std::uint32_t));
+    o.end = o.sorted + padded(n * sizeof(std::uint32_t));
+    return o;
 }
 
 template <class T>
-ArrayView<T> place(std::byte*& at, const std::vector<T>& values) {
-    if (!values.empty()) std::memcpy(at, values.data(), values.size() * sizeof(T));
-    const ArrayView<T> view(reinterpret_cast<const T*>(at), values.size());
-    at += padded_bytes(values);
-    return view;
+ArrayView<T> view_at(const std::byte* block, std::size_t offset, std::size_t count) {
+    return ArrayView<T>(reinterpret_cast<const T*>(block + offset), count);
+}
+
+template <class T>
+void copy_at(std::byte* block, std::size_t offset, const std::vector<T>& values) {
+    if (!values.empty()) std::memcpy(block + offset, values.data(), values.size() * sizeof(T));
 }
 
 }  // namespace
 
-const ConvexCells::Layout* ConvexCells::no_cells() {
-    static const Layout empty;
-    return &empty;
+ConvexCells::Layout ConvexCells::layout() const noexcept {
+    Layout l;
+    if (!block_) return l;
+    const std::size_t n = vertex_count_, c = cell_count_;
+    const BlockOffsets o = block_offsets(n, c, cell_vertex_count_);
+    l.valid = true;
+    l.vertices = view_at<LocalPoint>(block_, 0, n);
+    l.boxes = view_at<Box>(block_, o.boxes, c);
+    l.parent_edge = view_at<std::array<std::uint32_t, 2>>(block_, o.parent_edge, c);
+    l.cell_begin = view_at<std::uint32_t>(block_, o.cell_begin, c + 1);
+    l.cell_vertices = view_at<std::uint32_t>(block_, o.cell_vertices, cell_vertex_count_);
+    l.parent = view_at<std::int32_t>(block_, o.parent, c);
+    l.depth = view_at<std::uint32_t>(block_, o.depth, c);
+    l.edge_cell = view_at<std::uint32_t>(block_, o.edge_cell, n);
+    l.sorted = view_at<std::uint32_t>(block_, o.sorted, n);
+    return l;
 }
 
-std::size_t ConvexCells::block_bytes(const Impl& im) {
-    return MonotonicArena::round_up(sizeof(Layout)) + padded_bytes(im.vertices) + padded_bytes(im.cell_begin) +
-           padded_bytes(im.cell_vertices) + padded_bytes(im.boxes) + padded_bytes(im.parent) +
-           padded_bytes(im.depth) + padded_bytes(im.parent_edge) + padded_bytes(im.edge_cell) +
-           padded_bytes(im.sorted);
+std::size_t ConvexCells::block_bytes() const noexcept {
+    return block_ ? block_offsets(vertex_count_, cell_count_, cell_vertex_count_).end : 0;
 }
 
-const ConvexCells::Layout* ConvexCells::pack(const Impl& im, void* block) {
-    static_assert(std::is_trivially_destructible_v<Layout>, "the block is freed as raw memory");
-    auto* layout = new (block) Layout;
-    auto* at = static_cast<std::byte*>(block) + MonotonicArena::round_up(sizeof(Layout));
-    layout->valid = im.valid;
-    layout->vertices = place(at, im.vertices);
-    layout->cell_begin = place(at, im.cell_begin);
-    layout->cell_vertices = place(at, im.cell_vertices);
-    layout->boxes = place(at, im.boxes);
-    layout->parent = place(at, im.parent);
-    layout->depth = place(at, im.depth);
-    layout->parent_edge = place(at, im.parent_edge);
-    layout->edge_cell = place(at, im.edge_cell);
-    layout->sorted = place(at, im.sorted);
-    return layout;
-}
-
-ConvexCells::ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena) : layout_(no_cells()) {
+ConvexCells::ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena) {
     if (!im.valid) return;
-    const std::size_t bytes = block_bytes(im);
+    vertex_count_ = static_cast<std::uint32_t>(im.vertices.size());
+    cell_count_ = static_cast<std::uint32_t>(im.boxes.size());
+    cell_vertex_count_ = static_cast<std::uint32_t>(im.cell_vertices.size());
+    const BlockOffsets o = block_offsets(vertex_count_, cell_count_, cell_vertex_count_);
+    std::byte* block = nullptr;
     if (arena) {
-        layout_ = pack(im, arena->allocate(bytes));
+        block = static_cast<std::byte*>(arena->allocate(o.end));
         storage_ = arena;
     } else {
-        std::shared_ptr<std::byte> block(new std::byte[bytes], std::default_delete<std::byte[]>());
-        layout_ = pack(im, block.get());
-        storage_ = std::move(block);
+        std::shared_ptr<std::byte> own(new std::byte[o.end], std::default_delete<std::byte[]>());
+        block = own.get();
+        storage_ = std::move(own);
     }
+    std::memset(block, 0, o.end);  // the padding too: a prepared file's bytes are defined
+    copy_at(block, 0, im.vertices);
+    copy_at(block, o.boxes, im.boxes);
+    copy_at(block, o.parent_edge, im.parent_edge);
+    copy_at(block, o.cell_begin, im.cell_begin);
+    copy_at(block, o.cell_vertices, im.cell_vertices);
+    copy_at(block, o.parent, im.parent);
+    copy_at(block, o.depth, im.depth);
+    copy_at(block, o.edge_cell, im.edge_cell);
+    copy_at(block, o.sorted, im.sorted);
+    block_ = block;
 }
 
 void ConvexCells::Impl::build(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep_points) {
@@ -439,35 +466,36 @@ bool ConvexCells::Impl::build_dual_tree(const HalfEdges& h, const std::vector<bo
     return order.size() == cells;
 }
 
-ConvexCells::ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep)
-    : layout_(no_cells()) {
+ConvexCells::ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep) {
     Impl im;
     im.build(ring, keep);
     if (im.valid) *this = ConvexCells(im, nullptr);
 }
-ConvexCells::ConvexCells() : layout_(no_cells()) {}
+ConvexCells::ConvexCells() = default;
 ConvexCells::~ConvexCells() = default;
-ConvexCells::ConvexCells(ConvexCells&& other) noexcept
-    : layout_(std::exchange(other.layout_, no_cells())), storage_(std::move(other.storage_)) {}
+ConvexCells::ConvexCells(ConvexCells&& other) noexcept { *this = std::move(other); }
 ConvexCells& ConvexCells::operator=(ConvexCells&& other) noexcept {
     if (this != &other) {
-        layout_ = std::exchange(other.layout_, no_cells());
+        block_ = std::exchange(other.block_, nullptr);
+        vertex_count_ = std::exchange(other.vertex_count_, 0);
+        cell_count_ = std::exchange(other.cell_count_, 0);
+        cell_vertex_count_ = std::exchange(other.cell_vertex_count_, 0);
         storage_ = std::move(other.storage_);
     }
     return *this;
 }
 
-bool ConvexCells::valid() const noexcept { return layout_->valid; }
-std::size_t ConvexCells::cell_count() const noexcept { return layout_->boxes.size(); }
-ArrayView<LocalPoint> ConvexCells::vertices() const noexcept { return layout_->vertices; }
+bool ConvexCells::valid() const noexcept { return block_ != nullptr; }
+std::size_t ConvexCells::cell_count() const noexcept { return cell_count_; }
+ArrayView<LocalPoint> ConvexCells::vertices() const noexcept { return layout().vertices; }
 std::vector<std::uint32_t> ConvexCells::cell(std::uint32_t c) const {
-    const auto& im = *layout_;
+    const Layout im = layout();
     if (c >= im.boxes.size()) throw std::out_of_range("ConvexCells::cell: no cell " + std::to_string(c));
     return {im.cell_vertices.begin() + im.cell_begin[c], im.cell_vertices.begin() + im.cell_begin[c + 1]};
 }
 
 std::optional<std::uint32_t> ConvexCells::locate(const Site& site) const {
-    const auto& im = *layout_;
+    const Layout im = layout();
     if (!im.valid) return std::nullopt;
     const EdgePoint p = make_point(site);
     const LocalPoint a = site.a, b = site.is_point() ? a : site.b;
@@ -490,7 +518,7 @@ std::optional<std::uint32_t> ConvexCells::locate(const Site& site) const {
 }
 
 std::optional<ConvexCells::BoundaryEdge> ConvexCells::boundary_edge(LocalPoint a, LocalPoint b) const {
-    const auto& im = *layout_;
+    const Layout im = layout();
     if (!im.valid) return std::nullopt;
     const auto ia = im.vertex_index(a), ib = im.vertex_index(b);
     if (!ia || !ib) return std::nullopt;
@@ -505,7 +533,7 @@ std::optional<ConvexCells::BoundaryEdge> ConvexCells::boundary_edge(LocalPoint a
 }
 
 void ConvexCells::append_portals(std::uint32_t from, std::uint32_t to, std::vector<Portal>& portals) const {
-    const auto& im = *layout_;
+    const Layout im = layout();
     // Leaving cell c for its parent through c's edge u → v: v on the left.
     const auto up = [&](std::uint32_t c) {
         const auto& e = im.parent_edge[c];
@@ -551,64 +579,99 @@ std::optional<std::vector<LocalPoint>> ConvexCells::shortest_path(const Site& fr
 // --- The prepared planner file --------------------------------------------------------------
 
 void ConvexCells::save(BinaryWriter& out) const {
-    const auto& im = *layout_;
-    out.put_bool(im.valid);
-    out.put_array(im.vertices.data(), im.vertices.size());
-    out.put_array(im.cell_begin.data(), im.cell_begin.size());
-    out.put_array(im.cell_vertices.data(), im.cell_vertices.size());
-    out.put_array(im.boxes.data(), im.boxes.size());
-    out.put_array(im.parent.data(), im.parent.size());
-    out.put_array(im.depth.data(), im.depth.size());
-    out.put_array(im.parent_edge.data(), im.parent_edge.size());
-    out.put_array(im.edge_cell.data(), im.edge_cell.size());
+    out.put<std::uint32_t>(vertex_count_);
+    out.put<std::uint32_t>(cell_count_);
+    out.put<std::uint32_t>(cell_vertex_count_);
+    if (!block_) return;
+    out.align(block_alignment);
+    out.bytes().append(reinterpret_cast<const char*>(block_), block_bytes());
 }
 
-void ConvexCells::Impl::read(BinaryReader& in) {
-    valid = in.get_bool("cells valid");
-    in.get_vector("cell vertices", vertices);
-    in.get_vector("cell offsets", cell_begin);
-    in.get_vector("cell vertex indices", cell_vertices);
-    in.get_vector("cell boxes", boxes);
-    in.get_vector("cell parents", parent);
-    in.get_vector("cell depths", depth);
-    in.get_vector("cell parent edges", parent_edge);
-    in.get_vector("edge cells", edge_cell);
-    const auto n = static_cast<std::uint32_t>(vertices.size());
-    const std::size_t count = boxes.size();
-    in.check_points(vertices, "cell vertices");
-    for (const auto& box : boxes) {
+namespace {
+
+/// What ConvexCells' queries rely on (they never leave the arrays then): ArchiveError.
+void check_cells(const ConvexCells::Layout& im, const BinaryReader& in);
+
+}  // namespace
+
+ConvexCells ConvexCells::load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena) {
+    ConvexCells cells;
+    const auto n = in.get<std::uint32_t>("cell vertex count");
+    const auto c = in.get<std::uint32_t>("cell count");
+    const auto m = in.get<std::uint32_t>("cell vertex index count");
+    if (c == 0) {
+        if (n != 0 || m != 0) in.fail("convex cells of inconsistent sizes");
+        return cells;
+    }
+    in.align(block_alignment, "convex cells");
+    const std::size_t bytes = block_offsets(n, c, m).end;
+    const char* at = in.get_bytes(bytes, "convex cells");
+    if (in.viewable(at, block_alignment)) {
+        cells.block_ = reinterpret_cast<const std::byte*>(at);
+        cells.storage_ = in.keeper();
+    } else {
+        std::byte* block = nullptr;
+        if (arena) {
+            block = static_cast<std::byte*>(arena->allocate(bytes));
+            cells.storage_ = arena;
+        } else {
+            std::shared_ptr<std::byte> own(new std::byte[bytes], std::default_delete<std::byte[]>());
+            block = own.get();
+            cells.storage_ = std::move(own);
+        }
+        std::memcpy(block, at, bytes);
+        cells.block_ = block;
+    }
+    cells.vertex_count_ = n;
+    cells.cell_count_ = c;
+    cells.cell_vertex_count_ = m;
+    check_cells(cells.layout(), in);
+    return cells;
+}
+
+namespace {
+
+void check_sorted(const ConvexCells::Layout& im, const BinaryReader& in) {
+    const std::size_t n = im.vertices.size();
+    thread_local std::vector<char> seen;
+    seen.assign(n, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t v = im.sorted[k];
+        if (v >= n || seen[v]) in.fail("cell vertex order is not a permutation");
+        seen[v] = 1;
+        if (k > 0 && less(im.vertices[v], im.vertices[im.sorted[k - 1]])) in.fail("cell vertex order not sorted");
+    }
+}
+
+void check_cells(const ConvexCells::Layout& im, const BinaryReader& in) {
+    const auto n = static_cast<std::uint32_t>(im.vertices.size());
+    const std::size_t count = im.boxes.size();
+    for (const auto& p : im.vertices) in.check_point(p.x, p.y, "cell vertices");
+    for (const auto& box : im.boxes) {
         in.check_point(box.min_x, box.min_y, "cell box");
         in.check_point(box.max_x, box.max_y, "cell box");
     }
-    if (vertices.size() >= 0xffffffffu || cell_begin.size() != (count ? count + 1 : 0) || parent.size() != count ||
-        depth.size() != count || parent_edge.size() != count || edge_cell.size() != (count ? n : 0) ||
-        (valid && count == 0))
-        in.fail("convex cells of inconsistent sizes");
     for (std::size_t c = 0; c < count; ++c)
-        if (cell_begin[c] > cell_begin[c + 1]) in.fail("cell offsets not ascending");
-    if (count && (cell_begin.front() != 0 || cell_begin.back() != cell_vertices.size()))
+        if (im.cell_begin[c] > im.cell_begin[c + 1]) in.fail("cell offsets not ascending");
+    if (im.cell_begin.front() != 0 || im.cell_begin.back() != im.cell_vertices.size())
         in.fail("cell offsets do not cover the cells");
-    in.check_indices(cell_vertices, n, "cell vertex");
-    in.check_indices(edge_cell, static_cast<std::uint32_t>(count), "edge cell");
-    for (const auto& e : parent_edge)
+    for (const auto v : im.cell_vertices)
+        if (v >= n) in.fail("cell vertex out of range");
+    for (const auto c : im.edge_cell)
+        if (c >= count) in.fail("edge cell out of range");
+    for (const auto& e : im.parent_edge)
         if (e[0] >= n || e[1] >= n) in.fail("portal vertex out of range");
     // A tree rooted at cell 0: each parent one level up, so that walks up always end.
     for (std::size_t c = 0; c < count; ++c) {
-        const std::int32_t p = parent[c];
-        const bool root_ok = c == 0 && p == -1 && depth[0] == 0;
+        const std::int32_t p = im.parent[c];
+        const bool root_ok = c == 0 && p == -1 && im.depth[0] == 0;
         const bool child_ok = c > 0 && p >= 0 && static_cast<std::size_t>(p) < count &&
-                              depth[c] == depth[static_cast<std::size_t>(p)] + 1;
+                              im.depth[c] == im.depth[static_cast<std::size_t>(p)] + 1;
         if (!root_ok && !child_ok) in.fail("cells do not form a tree");
     }
-    sort_vertices();
+    check_sorted(im, in);
 }
 
-ConvexCells ConvexCells::load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena) {
-    // Read into this thread's scratch arrays (no fresh memory per area), then copied into
-    // one block.
-    thread_local Impl scratch;
-    scratch.read(in);
-    return ConvexCells(scratch, arena);
-}
+}  // namespace
 
 }  // namespace osmag::geometry

@@ -145,7 +145,7 @@ std::size_t run_slot(std::vector<EdgeRun>& runs, PassageIndex u, AreaIndex area,
 
 void PassageGraph::build_edges(PlannerStats& stats) {
     const std::size_t np = graph->passages().size();
-    runs.assign(2 * np, EdgeRun{none, 0, 0, 0});
+    std::vector<EdgeRun> slots(2 * np, EdgeRun{none, 0, 0, 0});
     std::vector<std::vector<PassageEdge>> out(2 * np);  // per run
     std::size_t leaf_count = 0;
     for (AreaIndex a = 0; a < table.size(); ++a) {
@@ -164,16 +164,18 @@ void PassageGraph::build_edges(PlannerStats& stats) {
                 if (!h) continue;
                 const double c = segment_cost(a, *h, z[v] - z[u]);
                 if (!std::isfinite(c)) continue;
-                out[run_slot(runs, u, a, i)].push_back({v, static_cast<std::uint32_t>(j), c + penalty[v]});
+                out[run_slot(slots, u, a, i)].push_back({v, static_cast<std::uint32_t>(j), c + penalty[v]});
             }
         }
     }
-    edges.clear();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-        runs[k].begin = static_cast<std::uint32_t>(edges.size());
-        edges.insert(edges.end(), out[k].begin(), out[k].end());
-        runs[k].end = static_cast<std::uint32_t>(edges.size());
+    std::vector<PassageEdge> all;
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+        slots[k].begin = static_cast<std::uint32_t>(all.size());
+        all.insert(all.end(), out[k].begin(), out[k].end());
+        slots[k].end = static_cast<std::uint32_t>(all.size());
     }
+    runs = SharedArray<EdgeRun>(std::move(slots));
+    edges = SharedArray<PassageEdge>(std::move(all));
     stats.leaf_areas = leaf_count;
     stats.edges = edges.size();
     stats.usable_passages = 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "osmag/core/diagnostic.hpp"
+#include "osmag/core/shared_array.hpp"
 #include "osmag/costs/traversal_costs.hpp"
 #include "osmag/model/area_graph.hpp"
 #include "osmag/planning/cost_model.hpp"
@@ -68,9 +69,10 @@ struct PassageGraph {
     std::vector<char> dead_end;
 
     // The graph (CSR): the edges from passage u are its two runs, runs[2u] and runs[2u + 1],
-    // edges[runs[2u].begin .. runs[2u + 1].end), each run's edges through one leaf.
-    std::vector<EdgeRun> runs;
-    std::vector<PassageEdge> edges;
+    // edges[runs[2u].begin .. runs[2u + 1].end), each run's edges through one leaf. A
+    // loaded planner views both in the prepared file (SharedArray).
+    SharedArray<EdgeRun> runs;
+    SharedArray<PassageEdge> edges;
     double lower_bound = 0.0;  // CostModel::lower_bound_per_metre, at least 0
 
     // Run-time closures.

@@ -72,8 +72,10 @@ private:
 
 
 /// Planner's friend: the load itself (Planner::load_prepared, load_prepared_bytes).
+/// `keeper`, when not null, keeps `file` mapped: the planner's largest tables then view it.
 struct PreparedLoader {
-    static PreparedPlanner load(const MappedFile& file, const std::string& path, const LoadPreparedOptions& options);
+    static PreparedPlanner load(const MappedFile& file, const std::shared_ptr<const void>& keeper,
+                                const std::string& path, const LoadPreparedOptions& options);
 };
 
 namespace {
@@ -172,9 +174,11 @@ void check_request(const std::string& path, const PreparedInfo& info, const Load
 }
 
 /// A reader over the payload (after the prefix, which is checked).
-BinaryReader payload_reader(const std::string& path, const MappedFile& file) {
+BinaryReader payload_reader(const std::string& path, const MappedFile& file,
+                            const std::shared_ptr<const void>& keeper = nullptr) {
     check_prefix(path, file.data(), file.size());
-    return BinaryReader(file.data() + prepared_prefix_size, file.size() - prepared_prefix_size, path);
+    return BinaryReader(file.data() + prepared_prefix_size, file.size() - prepared_prefix_size, path,
+                        prepared_prefix_size, keeper);
 }
 
 PreparedInfo parse_info(const MappedFile& file, BinaryReader& payload) {
@@ -243,14 +247,14 @@ Planner::Planner() : impl_(std::make_unique<Impl>()) {}
 PreparedPlanner Planner::load_prepared(const std::string& path) { return load_prepared(path, {}); }
 
 PreparedPlanner Planner::load_prepared(const std::string& path, const LoadPreparedOptions& options) {
-    const MappedFile file(path, true);
-    return PreparedLoader::load(file, path, options);
+    const auto file = std::make_shared<const MappedFile>(path, true);
+    return PreparedLoader::load(*file, file, path, options);
 }
 
 PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::string& name,
                                              const LoadPreparedOptions& options) {
     const MappedFile file(bytes.data(), bytes.size());
-    return PreparedLoader::load(file, name, options);
+    return PreparedLoader::load(file, nullptr, name, options);
 }
 
 void BesideLoad::run(std::future<bool> tables_read) {
@@ -273,8 +277,7 @@ void BesideLoad::run(std::future<bool> tables_read) {
     if (!source.empty()) check_source(path, out.info, source);
     read_document_ways(document, out.map->document);
     file.release(document);
-    core.cells.read(sections.cells);
-    file.release(sections.cells);
+    core.cells.read(sections.cells);  // viewed in place, not released
     if (tables_read.get()) core.locator.build(core.passages);
 }
 
@@ -284,10 +287,10 @@ void BesideLoad::run(std::future<bool> tables_read) {
 // thread has the cost tables, the point index. Every section is checked on its
 // own (bounds, indices), so reading before the checksum is known is safe; a checksum
 // mismatch is reported in preference to what it caused.
-PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& path,
-                                     const LoadPreparedOptions& options) {
+PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_ptr<const void>& keeper,
+                                     const std::string& path, const LoadPreparedOptions& options) {
     const HugePageAdvice advice(options.huge_pages);
-    BinaryReader payload = payload_reader(path, file);
+    BinaryReader payload = payload_reader(path, file, keeper);
     PreparedPlanner out;
     out.info = parse_info(file, payload);
     const std::string source = source_to_check(out.info, options);
@@ -333,12 +336,10 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::string& 
             return tables;
         });
         file.release(*graph);
-        core.load_costs(*sections);
-        file.release(sections->costs);
+        core.load_costs(*sections);  // the matrices and crossings viewed in place: not released
         located_beside = out.map->graph.areas().size() >= locate_beside_areas;
         locate_beside.set_value(located_beside);
-        core.load_search(*sections);
-        file.release(sections->passages);
+        core.load_search(*sections);  // the edges viewed in place: PGRF is not released
     } catch (...) {
         failed = std::current_exception();
         try {

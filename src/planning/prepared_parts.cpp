@@ -19,8 +19,8 @@ static_assert(sizeof(PassageEdge) == 16, "PassageEdge is stored as raw bytes: no
 static_assert(sizeof(EdgeRun) == 16, "EdgeRun is stored as raw bytes: no padding");
 static_assert(sizeof(Summary::Step) == 16, "Summary::Step is stored as raw bytes: no padding");
 
-template <class T>
-void check_size(BinaryReader& in, const std::vector<T>& values, std::size_t expected, const char* what) {
+template <class Array>
+void check_size(BinaryReader& in, const Array& values, std::size_t expected, const char* what) {
     if (values.size() != expected) in.fail(std::string(what) + ": wrong size");
 }
 
@@ -63,8 +63,8 @@ void PassageGraph::save(BinaryWriter& out) const {
     out.put_vector(penalty);
     out.put_vector(passage_seconds);
     out.put_vector(dead_end);
-    out.put_vector(runs);
-    out.put_vector(edges);
+    out.put_shared(runs);
+    out.put_shared(edges);
     out.put(lower_bound);
 }
 
@@ -77,8 +77,8 @@ void PassageGraph::load(BinaryReader& in) {
     penalty = in.get_vector<double>("penalties");
     passage_seconds = in.get_vector<double>("passage times");
     dead_end = in.get_vector<char>("dead ends");
-    runs = in.get_vector<EdgeRun>("edge runs");
-    edges = in.get_vector<PassageEdge>("edges");
+    runs = in.get_shared<EdgeRun>("edge runs");
+    edges = in.get_shared<PassageEdge>("edges");
     lower_bound = in.get<double>("lower bound");
     check_size(in, allowed, na, "allowed areas");
     check_size(in, component, na, "components");

@@ -1,11 +1,14 @@
 // The binary archive's reader and writer (core/binary.hpp): values come back as written,
 // sections bound their readers, a short input is an ArchiveError; large tables are
-// advised for huge pages before they are first written when a HugePageAdvice scope asks.
+// advised for huge pages before they are first written when a HugePageAdvice scope asks;
+// aligned arrays are viewed in place when a keeper keeps the bytes (SharedArray).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -134,4 +137,73 @@ TEST_CASE("binary: a checksum taken in pieces equals the one of the whole", "[co
     }
     CHECK(osmag::StreamingChecksum64().digest() == osmag::checksum64("", 0));
     CHECK(osmag::checksum64("a", 1) != osmag::checksum64("b", 1));
+}
+
+TEST_CASE("shared array: owns a vector or views kept memory, copies share", "[core][binary]") {
+    std::vector<double> values{1.0, 2.5, -3.0};
+    const double* where = values.data();
+    const osmag::SharedArray<double> owned(std::move(values));
+    CHECK(owned.data() == where);  // moved, not copied
+    CHECK_FALSE(owned.borrowed());
+    REQUIRE(owned.size() == 3);
+    CHECK(owned[1] == 2.5);
+    CHECK(owned.at(2) == -3.0);
+    CHECK_THROWS_AS(owned.at(3), std::out_of_range);
+    const auto copy = owned;
+    CHECK(copy.data() == where);
+    const auto keeper = std::make_shared<std::vector<double>>(std::vector<double>{1.0, 2.5, -3.0});
+    const osmag::SharedArray<double> viewed(osmag::ArrayView<double>(keeper->data(), keeper->size()), keeper);
+    CHECK(viewed.borrowed());
+    CHECK(viewed.data() == keeper->data());
+    CHECK(keeper.use_count() == 2);
+    CHECK(viewed == owned);
+    CHECK(viewed != osmag::SharedArray<double>(std::vector<double>{1.0, 2.5}));
+    CHECK(osmag::SharedArray<int>().empty());
+}
+
+TEST_CASE("binary archive: aligned arrays are viewed in place when the bytes are kept", "[core][binary]") {
+    BinaryWriter out;
+    out.put<std::uint8_t>(9);  // so that the array needs padding
+    out.put_shared(std::vector<double>{0.5, 1e300}.data(), 2);
+    out.put<std::uint8_t>(7);
+    // The count at 1..4, zeros up to byte 8 from the start, the elements at 8.
+    REQUIRE(out.bytes().size() == 1 + 4 + 3 + 16 + 1);
+    CHECK(out.bytes().substr(5, 3) == std::string(3, '\0'));
+    // Kept and aligned (a std::uint64_t buffer): viewed.
+    const auto kept = std::make_shared<std::vector<std::uint64_t>>(4);
+    std::memcpy(kept->data(), out.bytes().data(), out.bytes().size());
+    const char* data = reinterpret_cast<const char*>(kept->data());
+    BinaryReader in(data, out.bytes().size(), "kept", 0, kept);
+    CHECK(in.get<std::uint8_t>("nine") == 9);
+    const auto viewed = in.get_shared<double>("values");
+    CHECK(in.get<std::uint8_t>("seven") == 7);
+    CHECK(viewed.borrowed());
+    CHECK(reinterpret_cast<const char*>(viewed.data()) == data + 8);
+    CHECK(viewed == osmag::SharedArray<double>(std::vector<double>{0.5, 1e300}));
+    // The same bytes not kept, or kept but misaligned in memory: copied.
+    BinaryReader loose(data, out.bytes().size(), "loose");
+    loose.get<std::uint8_t>("nine");
+    const auto copied = loose.get_shared<double>("values");
+    CHECK_FALSE(copied.borrowed());
+    CHECK(copied == viewed);
+    const auto shifted = std::make_shared<std::string>(" " + out.bytes());
+    BinaryReader odd(shifted->data() + 1, out.bytes().size(), "odd", 0, shifted);
+    odd.get<std::uint8_t>("nine");
+    CHECK_FALSE(odd.get_shared<double>("values").borrowed());
+    // Padding is counted from where the reader's bytes start in the file (origin).
+    BinaryWriter later;
+    later.bytes() = "abc";
+    later.flushed();
+    CHECK(later.position() == 3);
+    later.align(8);
+    CHECK(later.bytes() == std::string(5, '\0'));
+    BinaryReader at_three("\0\0\0\0\0x", 6, "at three", 3);
+    at_three.align(8, "x");
+    CHECK(at_three.offset() == 5);
+    // Padding that is not zeros is refused.
+    std::string bad = out.bytes();
+    bad[6] = 1;
+    BinaryReader damaged(bad.data(), bad.size(), "damaged");
+    damaged.get<std::uint8_t>("nine");
+    CHECK_THROWS_WITH(damaged.get_shared<double>("values"), Catch::Contains("padding before values is not zeros"));
 }

@@ -4,7 +4,11 @@
 // chord (a passage).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <memory>
+#include <optional>
 #include <random>
 
 #include "osmag/core/binary.hpp"
@@ -272,4 +276,62 @@ TEST_CASE("convex cells read back into an arena answer as the ones cut", "[geome
     CHECK(loaded.front().cell_count() == 0);
     CHECK(loaded.front().vertices().empty());
     CHECK(arena->bytes_used() == used);
+}
+
+TEST_CASE("convex cells are viewed in bytes a keeper keeps, and checked there", "[geometry][funnel]") {
+    std::mt19937 rng(78);
+    // A polygon of an even vertex count: its vertex order is then the block's last 4n bytes.
+    std::optional<PolygonShortestPaths> polygon;
+    std::optional<ConvexCells> cut;
+    for (int n = 10; !cut || cut->vertices().size() % 2 != 0; ++n) {
+        polygon.emplace(random_star(rng, n));
+        cut.emplace(polygon->ring(), std::vector<LocalPoint>{});
+    }
+    REQUIRE(cut->valid());
+    osmag::BinaryWriter out;
+    cut->save(out);
+    const std::string& bytes = out.bytes();
+    const auto kept = std::make_shared<std::vector<std::uint64_t>>(bytes.size() / 8 + 1);
+    const auto load_kept = [&](const std::string& from) {
+        std::memcpy(kept->data(), from.data(), from.size());
+        osmag::BinaryReader in(reinterpret_cast<const char*>(kept->data()), from.size(), "cells", 0, kept);
+        auto cells = ConvexCells::load(in, std::make_shared<osmag::MonotonicArena>());
+        in.expect_end();
+        return cells;
+    };
+    const ConvexCells viewed = load_kept(bytes);
+    const auto* begin = reinterpret_cast<const char*>(kept->data());
+    const auto* first = reinterpret_cast<const char*>(viewed.vertices().data());
+    CHECK(first >= begin);
+    CHECK(first < begin + bytes.size());  // in the kept bytes, not copied
+    CHECK(kept.use_count() == 2);         // the cells keep them alive
+    REQUIRE(viewed.cell_count() == cut->cell_count());
+    for (std::uint32_t c = 0; c < cut->cell_count(); ++c) CHECK(viewed.cell(c) == cut->cell(c));
+    const auto v = cut->vertices();
+    for (std::size_t k = 0; k < v.size(); ++k)
+        CHECK(viewed.boundary_edge(v[k], v[(k + 1) % v.size()])->cell ==
+              cut->boundary_edge(v[k], v[(k + 1) % v.size()])->cell);
+    const auto sites = sites_in(rng, *polygon, 6);
+    for (std::size_t i = 0; i + 1 < sites.size(); ++i) {
+        const auto from = cut->locate(sites[i]), to = cut->locate(sites[i + 1]);
+        REQUIRE(from);
+        REQUIRE(to);
+        CHECK(viewed.locate(sites[i]) == from);
+        CHECK(viewed.shortest_path(sites[i], *from, sites[i + 1], *to) ==
+              cut->shortest_path(sites[i], *from, sites[i + 1], *to));
+    }
+    // A damaged vertex order, or padding that is not zeros, is refused where it lies.
+    const std::size_t order = bytes.size() - 4 * v.size();
+    std::string swapped = bytes;
+    std::swap_ranges(swapped.begin() + static_cast<std::ptrdiff_t>(order),
+                     swapped.begin() + static_cast<std::ptrdiff_t>(order + 4),
+                     swapped.begin() + static_cast<std::ptrdiff_t>(order + 4));
+    CHECK_THROWS_WITH(load_kept(swapped), Catch::Contains("cell vertex order not sorted"));
+    std::string repeated = bytes;
+    std::copy_n(bytes.begin() + static_cast<std::ptrdiff_t>(order), 4,
+                repeated.begin() + static_cast<std::ptrdiff_t>(order + 4));
+    CHECK_THROWS_WITH(load_kept(repeated), Catch::Contains("cell vertex order is not a permutation"));
+    std::string padded = bytes;
+    padded[12] = 1;  // three counts, then zeros up to byte 16
+    CHECK_THROWS_WITH(load_kept(padded), Catch::Contains("padding before convex cells is not zeros"));
 }

@@ -472,3 +472,39 @@ TEST_CASE("prepared planner: changed bytes behind the checksum are refused, neve
     CHECK(refused + loaded == 300);
     CHECK(refused > 0);
 }
+
+TEST_CASE("prepared planner: the largest tables are read in place, and outlive the planner", "[planning][prepared]") {
+    const SmallPrepared small;
+    const auto map = model::Map::load(small.map_path);
+    const planning::Planner built(map->graph, model_of("pedestrian"));
+    auto loaded = planning::Planner::load_prepared(small.path);
+    // Loaded from the file, the cost tables view its mapping; from bytes in memory (which
+    // need not outlive the call), they are copies. Both answer as the built planner.
+    const auto& tables = loaded.planner->costs().areas();
+    REQUIRE(tables.size() == built.costs().areas().size());
+    REQUIRE(tables.size() > 20);
+    for (const auto& c : tables) {
+        CHECK(c.matrix.borrowed());
+        CHECK(c.crossing_sites.borrowed());
+    }
+    const auto from_bytes = planning::Planner::load_prepared_bytes(file_bytes(small.path), small.path, {});
+    for (const auto& c : from_bytes.planner->costs().areas()) CHECK_FALSE(c.matrix.borrowed());
+    check_same_planner(built, *from_bytes.planner, 20);
+    // Preparing again at the path (a new file renamed over it) leaves the loaded planner's
+    // mapping as it was.
+    const planning::Planner legged(map->graph, model_of("legged"));
+    legged.save_prepared(small.path, small.map_path, {}, true);
+    CHECK(planning::Planner::load_prepared(small.path).info.profile.name == "legged");
+    check_same_planner(built, *loaded.planner, 20);
+    // A table copied out keeps the mapping after the planner and its map are gone.
+    const auto widest = std::max_element(tables.begin(), tables.end(),
+                                         [](const auto& a, const auto& b) { return a.size() < b.size(); });
+    REQUIRE(widest->size() >= 3);
+    const costs::AreaCosts copy = *widest;
+    const costs::AreaCosts& original = built.costs().of(copy.area);
+    loaded.planner.reset();
+    loaded.map.reset();
+    CHECK(copy.matrix == original.matrix);
+    CHECK(copy.crossing_points == original.crossing_points);
+    CHECK(copy.reasons == original.reasons);
+}

@@ -3,13 +3,15 @@
 // count then their elements, strings likewise. The reader checks every count against the
 // bytes that are left before allocating, and every index against its bound, so a
 // truncated or corrupt file is an ArchiveError, never a crash or an unbounded allocation.
-// Checksums are XXH3 (64-bit) from Debian's libxxhash.
+// Checksums are XXH3 (64-bit) from Debian's libxxhash. Arrays a reader may view in place
+// (get_shared) are aligned to 8 bytes from the start of the file (align).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "osmag/core/diagnostic.hpp"
+#include "osmag/core/shared_array.hpp"
 
 namespace osmag {
 
@@ -109,6 +112,28 @@ public:
         put_count(count);
         if (count) bytes_.append(reinterpret_cast<const char*>(values), count * sizeof(T));
     }
+    /// The same, aligned for BinaryReader::get_shared: the count, then zeros up to a
+    /// multiple of 8 bytes from the start of the file (position()), then the elements.
+    template <class T>
+    void put_shared(const T* values, std::size_t count) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool> && alignof(T) <= 8);
+        put_count(count);
+        align(8);
+        if (count) bytes_.append(reinterpret_cast<const char*>(values), count * sizeof(T));
+    }
+    template <class T>
+    void put_shared(const SharedArray<T>& values) {
+        put_shared(values.data(), values.size());
+    }
+    /// Zeros up to a multiple of `unit` (a power of two) bytes from the start of the file.
+    void align(std::size_t unit) { bytes_.append((unit - position() % unit) % unit, '\0'); }
+    /// Where the next byte goes, counted from the start of the file (flushed() bytes too).
+    std::size_t position() const noexcept { return flushed_ + bytes_.size(); }
+    /// Empties the buffer once its bytes are in the file; position() goes on counting.
+    void flushed() {
+        flushed_ += bytes_.size();
+        bytes_.clear();
+    }
     void put_bools(const std::vector<bool>& values);
     void put_strings(const std::vector<std::string>& values);
     void put_diagnostics(const Diagnostics& diagnostics);
@@ -129,15 +154,19 @@ public:
 
 private:
     std::string bytes_;
+    std::size_t flushed_ = 0;
 };
 
 /// Reads what BinaryWriter wrote from a byte range it does not own. Every get checks the
 /// bytes left and throws ArchiveError("<context>: truncated at byte N reading …") when they
-/// are too few.
+/// are too few. `origin`: where `data` starts in the file (alignment is counted from the
+/// file's start). `keeper`, when given, keeps the bytes alive: get_shared then views them
+/// in place instead of copying (the bytes must not change while anything views them).
 class BinaryReader {
 public:
-    BinaryReader(const char* data, std::size_t size, std::string context)
-        : data_(data), size_(size), context_(std::move(context)) {}
+    BinaryReader(const char* data, std::size_t size, std::string context, std::size_t origin = 0,
+                 std::shared_ptr<const void> keeper = nullptr)
+        : data_(data), size_(size), origin_(origin), context_(std::move(context)), keeper_(std::move(keeper)) {}
 
     template <class T>
     T get(const char* what) {
@@ -174,6 +203,35 @@ public:
         if (n) std::memcpy(values.data(), data_ + offset_, n * sizeof(T));
         offset_ += n * sizeof(T);
     }
+    /// What put_shared wrote: a view of the bytes in place when a keeper keeps them and
+    /// they are aligned for T in memory, else a copy. O(1) or O(n).
+    template <class T>
+    SharedArray<T> get_shared(const char* what) {
+        static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool> && alignof(T) <= 8);
+        const std::size_t n = get_count(what, sizeof(T));
+        align(8, what);
+        const char* at = get_bytes(n * sizeof(T), what);
+        if (viewable(at, alignof(T))) return SharedArray<T>(ArrayView<T>(reinterpret_cast<const T*>(at), n), keeper_);
+        std::vector<T> values(n);
+        if (n) std::memcpy(values.data(), at, n * sizeof(T));
+        return SharedArray<T>(std::move(values));
+    }
+    /// Skips the zeros BinaryWriter::align wrote (ArchiveError when they are not zeros).
+    void align(std::size_t unit, const char* what);
+    /// The next `bytes` bytes, in place; moves past them.
+    const char* get_bytes(std::size_t bytes, const char* what) {
+        need(bytes, what);
+        const char* at = data_ + offset_;
+        offset_ += bytes;
+        return at;
+    }
+    /// Whether bytes at `at` (of this reader) may be viewed in place as a type of
+    /// `alignment`: a keeper keeps them and they are aligned in memory.
+    bool viewable(const char* at, std::size_t alignment) const noexcept {
+        return keeper_ && reinterpret_cast<std::uintptr_t>(at) % alignment == 0;
+    }
+    /// What keeps the bytes alive, or null (the caller's bytes: copy what is kept).
+    const std::shared_ptr<const void>& keeper() const noexcept { return keeper_; }
     std::vector<bool> get_bools(const char* what);
     std::vector<std::string> get_strings(const char* what);
     Diagnostics get_diagnostics(const char* what);
@@ -201,9 +259,9 @@ public:
         if (!(std::abs(x) <= max_coordinate && std::abs(y) <= max_coordinate))
             fail(std::string(what) + ": a coordinate out of range");
     }
-    /// check_point for every point (types with x and y).
-    template <class P>
-    void check_points(const std::vector<P>& points, const char* what) const {
+    /// check_point for every point (a range of types with x and y).
+    template <class Points>
+    void check_points(const Points& points, const char* what) const {
         for (const auto& p : points) check_point(p.x, p.y, what);
     }
     /// Checks that `value` is a cost: at least 0 (+infinity allowed), not NaN.
@@ -225,8 +283,10 @@ private:
 
     const char* data_;
     std::size_t size_;
+    std::size_t origin_;
     std::size_t offset_ = 0;
     std::string context_;
+    std::shared_ptr<const void> keeper_;
 };
 
 }  // namespace osmag

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "osmag/core/diagnostic.hpp"
+#include "osmag/core/shared_array.hpp"
 #include "osmag/geometry/shortest_path.hpp"
 #include "osmag/model/area_graph.hpp"
 
@@ -75,23 +76,25 @@ struct AreaCosts {
     AreaIndex area = model::no_index;
     /// Passages whose from or to resolved to this area, each once, in model order.
     std::vector<PassageIndex> passages;
+    // The four arrays below are read like const vectors and replaced whole (SharedArray): a
+    // loaded planner's views them in the prepared file instead of copying them.
     /// Where each passage is crossed (its midpoint, rounded to doubles for output).
-    std::vector<LocalPoint> crossing_points;
+    SharedArray<LocalPoint> crossing_points;
     /// The same points exactly (the midpoint of two passage nodes is generally not a
     /// double; a snapped point lies exactly on the boundary edge).
-    std::vector<geometry::Site> crossing_sites;
+    SharedArray<geometry::Site> crossing_sites;
     /// Empty when the passage can be used; else a reason code.
     std::vector<std::string> passage_status;
     /// n×n row-major, metres; +infinity where unreachable. Symmetric, 0 on the diagonal
     /// of usable passages. (Plain doubles and one-byte reasons: a corridor with hundreds
     /// of doors has 10⁵ pairs, and a campus thousands of such corridors.)
-    std::vector<double> matrix;
+    SharedArray<double> matrix;
     /// n×n polylines from crossing point i to crossing point j; empty where unreachable.
     /// Null when the area has more passages than CostOptions::store_paths_max_passages
     /// (TraversalCosts::path computes them then). Shared between copies of the table.
     std::shared_ptr<const std::vector<std::vector<LocalPoint>>> paths;
     /// n×n; 0 where reachable, else the number of the reason (reason_text).
-    std::vector<std::uint8_t> reasons;
+    SharedArray<std::uint8_t> reasons;
     /// What went wrong in this area (codes as in `reason`, plus costs.area_not_simple and
     /// costs.crossing_point_snapped).
     Diagnostics problems;

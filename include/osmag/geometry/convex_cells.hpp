@@ -37,7 +37,8 @@ namespace osmag::geometry {
 /// that is not simple or has fewer than three vertices.
 /// Construction O(n log n) expected; queries as stated. Immutable after construction:
 /// const member functions may be called from several threads. The arrays share one
-/// block (a heap block of its own, or a piece of an arena's chunk), not one each.
+/// block (a heap block of its own, a piece of an arena's chunk, or the bytes of a mapped
+/// prepared file), not one each.
 class ConvexCells {
 public:
     ConvexCells(const std::vector<LocalPoint>& ring, const std::vector<LocalPoint>& keep);
@@ -81,23 +82,26 @@ public:
     void save(BinaryWriter& out) const;
     /// Reads what save() wrote. The arrays are checked (sizes, vertex and cell indices, the
     /// dual tree's depths) so that no query on a corrupt file leaves them: ArchiveError.
-    /// They are kept in a block of `arena` (which the cells then keep alive) when one is
-    /// given, so that many areas' cells share a few chunks; else in a block of their own.
-    /// O(n log n).
+    /// The file holds the arrays as one block: when `in` has a keeper (a mapped file) the
+    /// cells view it in place and keep the keeper alive; else they are copied into a block
+    /// of `arena` (which the cells then keep alive) when one is given, so that many areas'
+    /// cells share a few chunks, or into a block of their own. O(n).
     static ConvexCells load(BinaryReader& in, const std::shared_ptr<MonotonicArena>& arena = nullptr);
 
+    struct Layout;  ///< where queries read the arrays: views into the block (layout())
+
 private:
-    struct Impl;    ///< the arrays while they are cut or read
-    struct Layout;  ///< where queries read them: views into one block
+    struct Impl;  ///< the arrays while they are cut
     ConvexCells();
-    static const Layout* no_cells();  ///< the cells of an invalid ring
     /// A copy of `im`'s arrays in one block (of `arena` when given); no cells unless im.valid.
     ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& arena);
-    static std::size_t block_bytes(const Impl& im);
-    static const Layout* pack(const Impl& im, void* block);
+    Layout layout() const noexcept;
+    std::size_t block_bytes() const noexcept;
 
-    const Layout* layout_;                 ///< never null (a shared empty one for no cells)
-    std::shared_ptr<const void> storage_;  ///< what holds *layout_: its own block or the arena
+    /// The arrays, one after another (convex_cells.cpp); null when there are no cells.
+    const std::byte* block_ = nullptr;
+    std::uint32_t vertex_count_ = 0, cell_count_ = 0, cell_vertex_count_ = 0;
+    std::shared_ptr<const void> storage_;  ///< what holds the block: its own, an arena, a mapped file
 };
 
 }  // namespace osmag::geometry
