@@ -55,12 +55,14 @@ void save_prepared(const PlannerBinding& self, const py::handle& path, bool over
 }
 
 std::unique_ptr<PlannerBinding> load_prepared(const py::handle& path, const py::object& profile, bool refine,
-                                              double snap_distance_m, bool check_source, bool huge_pages) {
+                                              double snap_distance_m, bool check_source, bool huge_pages,
+                                              bool in_place) {
     if (!(snap_distance_m >= 0) || !std::isfinite(snap_distance_m))
         throw py::value_error("snap_distance_m must be a finite number >= 0");
     planning::LoadPreparedOptions options;
     options.check_recorded_source = check_source;
     options.huge_pages = huge_pages;
+    options.in_place = in_place;
     if (!profile.is_none()) options.profile = profile_argument(profile);
     options.query_options = planning::PlannerOptions{};
     options.query_options->refine = refine;
@@ -270,10 +272,12 @@ void bind_planner(py::module_& m) {
              "Writes the precomputation to a prepared planner file (osmag prepare); the map's file is its source.")
         .def_static("load_prepared", &load_prepared, py::arg("path"), py::kw_only(), py::arg("profile") = py::none(),
                     py::arg("refine") = true, py::arg("snap_distance_m") = 1e-4, py::arg("check_source") = true,
-                    py::arg("huge_pages") = false,
+                    py::arg("huge_pages") = false, py::arg("in_place") = false,
                     "A planner from a prepared file, with its map (graph and ways' tags only). profile: refuse a "
                     "file prepared for another; check_source: refuse it when the map it was prepared from changed; "
-                    "huge_pages: load its tables into 2 MiB pages (LoadPreparedOptions::huge_pages).")
+                    "huge_pages: load its tables into 2 MiB pages (LoadPreparedOptions::huge_pages); in_place: "
+                    "leave the largest tables in the file's mapping (LoadPreparedOptions::in_place: the file must "
+                    "then not be rewritten in place while the planner lives).")
         .def("_plan_loop", &plan_loop, py::arg("start"), py::arg("goal"), py::arg("repeats"))
         .def("__repr__", [](const PlannerBinding& p) {
             return "<osmag.Planner '" + p.profile_name + "' on '" + p.map->path + "'>";

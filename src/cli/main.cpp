@@ -1,4 +1,7 @@
 // osmag: the command-line tool. Subcommands register themselves (command.hpp).
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
@@ -12,7 +15,31 @@
 #include <mimalloc.h>
 #endif
 
+namespace {
+
+// A prepared planner file is read in place (LoadPreparedOptions::in_place): truncated
+// under the running command, its mapping faults with SIGBUS. Said, then exit 2, rather than
+// a bare "Bus error". Only async-signal-safe calls.
+extern "C" void on_bus_error(int) {
+    static const char message[] =
+        "osmag: fatal: a mapped input file was truncated while in use (SIGBUS); do not rewrite a "
+        "prepared planner file in place while a command reads it (copy beside it, then mv)\n";
+    const ssize_t written = ::write(STDERR_FILENO, message, sizeof message - 1);
+    (void)written;
+    ::_exit(2);
+}
+
+void report_bus_errors() {
+    struct sigaction action {};
+    action.sa_handler = on_bus_error;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGBUS, &action, nullptr);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+    report_bus_errors();
 #ifdef OSMAG_WITH_MIMALLOC
     // A big map is hundreds of MB in small pieces: 2 MiB (transparent huge) pages cut the
     // page faults that dominated loading one. mimalloc has read its options from the

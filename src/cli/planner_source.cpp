@@ -17,6 +17,9 @@ std::optional<PlannerSource> load_prepared_planner(const MapOptions& map, const 
     planning::LoadPreparedOptions load;
     load.check_recorded_source = true;
     load.query_options = options;
+    // One command's lifetime: the tables are read in place (main.cpp reports a file
+    // truncated under it).
+    load.in_place = true;
     if (!profile.empty()) {
         load.profile = profile_or_report(profile, command);
         if (!load.profile) return std::nullopt;

@@ -37,18 +37,18 @@ void put_costs(BinaryWriter& out, const AreaCosts& c) {
     }
 }
 
-AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph) {
+AreaCosts get_costs(BinaryReader& in, const model::AreaGraph& graph, const std::shared_ptr<MonotonicArena>& arena) {
     AreaCosts c;
     const auto areas = static_cast<std::uint32_t>(graph.areas().size());
     c.area = in.get_index(areas, "cost table area");
     c.passages = in.get_vector<PassageIndex>("cost table passages");
     in.check_indices(c.passages, static_cast<std::uint32_t>(graph.passages().size()), "cost table passage");
     if (!is_unique_passages(c.passages, graph.area(c.area))) in.fail("cost table passages differ from the area's");
-    c.crossing_points = in.get_shared<LocalPoint>("crossing points");
-    c.crossing_sites = in.get_shared<Site>("crossing sites");
+    c.crossing_points = in.get_shared<LocalPoint>("crossing points", arena);
+    c.crossing_sites = in.get_shared<Site>("crossing sites", arena);
     c.passage_status = in.get_strings("passage status");
-    c.matrix = in.get_shared<double>("cost matrix");
-    c.reasons = in.get_shared<std::uint8_t>("reasons");
+    c.matrix = in.get_shared<double>("cost matrix", arena);
+    c.reasons = in.get_shared<std::uint8_t>("reasons", arena);
     const std::size_t n = c.passages.size();
     if (c.crossing_points.size() != n || c.crossing_sites.size() != n || c.passage_status.size() != n ||
         c.matrix.size() != n * n || c.reasons.size() != n * n)
@@ -124,7 +124,7 @@ void get_rings(BinaryReader& in, const model::AreaGraph& graph, const AreaCosts&
 std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::AreaGraph& graph, AreaCosts& view,
                                              const std::shared_ptr<MonotonicArena>& arena) {
     auto r = std::allocate_shared<AreaResult>(ArenaAllocator<AreaResult>(arena));
-    view = get_costs(in, graph);
+    view = get_costs(in, graph, arena);
     r->site_planner = in.get_vector<int>("site planners");
     get_rings(in, graph, view, *r);
     if (r->site_planner.size() != view.size()) in.fail("site planners: wrong size");
@@ -159,8 +159,8 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
     reserve_huge(next.areas, count);
     next.results.reserve(count);
     next.slot_of_area.assign(graph.areas().size(), Impl::no_slot);
-    // The results (not the public views) share one arena: a few chunks, not a heap
-    // block per area.
+    // The results and the views' arrays (when they are not viewed in the file) share one
+    // arena: a few chunks, not heap blocks per area.
     const auto arena = std::make_shared<MonotonicArena>();
     for (std::size_t k = 0; k < count; ++k) {
         AreaCosts view;

@@ -72,7 +72,8 @@ private:
 
 
 /// Planner's friend: the load itself (Planner::load_prepared, load_prepared_bytes).
-/// `keeper`, when not null, keeps `file` mapped: the planner's largest tables then view it.
+/// `keeper`, when not null, keeps `file` mapped: the planner's largest tables then view it
+/// (LoadPreparedOptions::in_place).
 struct PreparedLoader {
     static PreparedPlanner load(const MappedFile& file, const std::shared_ptr<const void>& keeper,
                                 const std::string& path, const LoadPreparedOptions& options);
@@ -248,7 +249,7 @@ PreparedPlanner Planner::load_prepared(const std::string& path) { return load_pr
 
 PreparedPlanner Planner::load_prepared(const std::string& path, const LoadPreparedOptions& options) {
     const auto file = std::make_shared<const MappedFile>(path, true);
-    return PreparedLoader::load(*file, file, path, options);
+    return PreparedLoader::load(*file, options.in_place ? file : nullptr, path, options);
 }
 
 PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::string& name,
@@ -277,7 +278,8 @@ void BesideLoad::run(std::future<bool> tables_read) {
     if (!source.empty()) check_source(path, out.info, source);
     read_document_ways(document, out.map->document);
     file.release(document);
-    core.cells.read(sections.cells);  // viewed in place, not released
+    core.cells.read(sections.cells);
+    if (!sections.cells.keeper()) file.release(sections.cells);  // else viewed in place
     if (tables_read.get()) core.locator.build(core.passages);
 }
 
@@ -336,10 +338,12 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
             return tables;
         });
         file.release(*graph);
-        core.load_costs(*sections);  // the matrices and crossings viewed in place: not released
+        core.load_costs(*sections);
+        if (!keeper) file.release(sections->costs);  // else the matrices are viewed in place
         located_beside = out.map->graph.areas().size() >= locate_beside_areas;
         locate_beside.set_value(located_beside);
-        core.load_search(*sections);  // the edges viewed in place: PGRF is not released
+        core.load_search(*sections);
+        if (!keeper) file.release(sections->passages);  // else the edges are viewed in place
     } catch (...) {
         failed = std::current_exception();
         try {

@@ -5,9 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "generator/map_generator.hpp"
 #include "osmag/io/writer.hpp"
@@ -115,6 +118,23 @@ std::string refusal_message(const std::string& path, const planning::LoadPrepare
     return {};
 }
 
+/// Whether `address` lies in a mapping of the file at `path` (/proc/self/maps).
+bool in_mapping_of(const void* address, const std::string& path) {
+    std::ifstream maps("/proc/self/maps");
+    const auto at = reinterpret_cast<std::uintptr_t>(address);
+    const std::string name = std::filesystem::canonical(path).string();
+    for (std::string line; std::getline(maps, line);) {
+        std::uintptr_t begin = 0, end = 0;
+        char dash = 0;
+        std::istringstream range(line);
+        if (!(range >> std::hex >> begin >> dash >> end) || dash != '-') continue;
+        if (begin <= at && at < end && line.size() >= name.size() &&
+            line.compare(line.size() - name.size(), name.size(), name) == 0)
+            return true;
+    }
+    return false;
+}
+
 /// A prepared file of the 2 × 2 × 3 generated grid (pedestrian), with its source map.
 struct SmallPrepared {
     std::string map_path = generated_map({2, 2, 3}, "small.osm");
@@ -145,8 +165,11 @@ TEST_CASE("prepared planner: the real map loads back query for query", "[plannin
     CHECK(loaded.planner->diagnostics().count("plan.passage_dead_end") == 56);
     CHECK(loaded.planner->diagnostics().count("plan.passage_unusable") == 4);
     check_same_planner(built, *loaded.planner, 150);
-    // Loaded into huge pages (LoadPreparedOptions::huge_pages), the same planner.
+    // Loaded into huge pages (LoadPreparedOptions::huge_pages), or in place, the same planner.
     options.huge_pages = true;
+    check_same_planner(built, *planning::Planner::load_prepared(file, options).planner, 150);
+    options.huge_pages = false;
+    options.in_place = true;
     check_same_planner(built, *planning::Planner::load_prepared(file, options).planner, 150);
     // Every area's free-space outline (the ring the cells are cut from) comes back.
     std::size_t outlines = 0;
@@ -180,6 +203,7 @@ TEST_CASE("prepared planner: generated campus, every profile, update after load"
         built.save_prepared(file, path, {});
         planning::LoadPreparedOptions options;
         options.profile = planning::builtin_profile(profile);
+        options.in_place = std::string(profile) == "wheeled";  // the update below on views too
         auto loaded = planning::Planner::load_prepared(file, options);
         check_same_planner(built, *loaded.planner, 60);
         // The costs' cache is keyed again: an update to the same map recomputes nothing.
@@ -210,6 +234,9 @@ TEST_CASE("prepared planner: a map of ten thousand areas loads back query for qu
     const auto loaded = planning::Planner::load_prepared(file);
     CHECK(loaded.map->graph.areas().size() == map->graph.areas().size());
     check_same_planner(built, *loaded.planner, 40);
+    planning::LoadPreparedOptions in_place;
+    in_place.in_place = true;
+    check_same_planner(built, *planning::Planner::load_prepared(file, in_place).planner, 40);
     // Every leaf's centre is located in the same area by both.
     std::size_t located = 0;
     for (const auto leaf : map->graph.leaves()) {
@@ -473,22 +500,30 @@ TEST_CASE("prepared planner: changed bytes behind the checksum are refused, neve
     CHECK(refused > 0);
 }
 
-TEST_CASE("prepared planner: the largest tables are read in place, and outlive the planner", "[planning][prepared]") {
+TEST_CASE("prepared planner: in place, the largest tables stay in the file, and outlive the planner",
+          "[planning][prepared]") {
     const SmallPrepared small;
     const auto map = model::Map::load(small.map_path);
     const planning::Planner built(map->graph, model_of("pedestrian"));
-    auto loaded = planning::Planner::load_prepared(small.path);
-    // Loaded from the file, the cost tables view its mapping; from bytes in memory (which
-    // need not outlive the call), they are copies. Both answer as the built planner.
+    planning::LoadPreparedOptions in_place;
+    in_place.in_place = true;
+    auto loaded = planning::Planner::load_prepared(small.path, in_place);
+    // In place, the cost tables view the file's mapping; by default, or from bytes in
+    // memory (which need not outlive the call), they are copies. All answer as built.
     const auto& tables = loaded.planner->costs().areas();
     REQUIRE(tables.size() == built.costs().areas().size());
     REQUIRE(tables.size() > 20);
-    for (const auto& c : tables) {
-        CHECK(c.matrix.borrowed());
-        CHECK(c.crossing_sites.borrowed());
-    }
+    const auto in_file = [&](const costs::AreaCosts& c) {
+        return in_mapping_of(c.matrix.data(), small.path) && in_mapping_of(c.crossing_sites.data(), small.path);
+    };
+    CHECK(std::all_of(tables.begin(), tables.end(), in_file));
+    const auto copied = planning::Planner::load_prepared(small.path);
+    const auto& copies = copied.planner->costs().areas();
+    CHECK(std::none_of(copies.begin(), copies.end(), in_file));
+    check_same_planner(built, *copied.planner, 20);
     const auto from_bytes = planning::Planner::load_prepared_bytes(file_bytes(small.path), small.path, {});
-    for (const auto& c : from_bytes.planner->costs().areas()) CHECK_FALSE(c.matrix.borrowed());
+    const auto& from_memory = from_bytes.planner->costs().areas();
+    CHECK(std::none_of(from_memory.begin(), from_memory.end(), in_file));
     check_same_planner(built, *from_bytes.planner, 20);
     // Preparing again at the path (a new file renamed over it) leaves the loaded planner's
     // mapping as it was.

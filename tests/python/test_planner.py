@@ -265,6 +265,10 @@ def test_prepared_planner_answers_as_the_one_saved(tmp_path, campus):
     assert [x.name for x in b.areas] == [x.name for x in a.areas]
     huge = osmag.Planner.load_prepared(path, huge_pages=True).plan((2, 2, 1), (58, 10, 2))
     assert huge.cost == a.cost and np.array_equal(huge.path, a.path)
+    in_place = osmag.Planner.load_prepared(path, in_place=True)
+    planner.save_prepared(path, overwrite=True)  # a new file renamed over the mapped one
+    c = in_place.plan((2, 2, 1), (58, 10, 2))
+    assert c.cost == a.cost and np.array_equal(c.path, a.path)
     unrefined = osmag.Planner.load_prepared(path, refine=False).plan((2, 2, 1), (58, 10, 2))
     assert unrefined.refinement == "none"
 

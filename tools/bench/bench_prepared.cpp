@@ -58,7 +58,8 @@ void BM_PrepareRealMap(benchmark::State& state) {
 }
 BENCHMARK(BM_PrepareRealMap)->Unit(benchmark::kMillisecond);
 
-/// Planner::load_prepared on the real map; check=1 also checksums the source map.
+/// Planner::load_prepared on the real map; check=1 also checksums the source map, in_place=1
+/// leaves the largest tables in the mapping (LoadPreparedOptions::in_place).
 void BM_LoadPreparedRealMap(benchmark::State& state) {
     const auto map = osmag::bench::load_real_map(state);
     if (!map) return;
@@ -66,9 +67,15 @@ void BM_LoadPreparedRealMap(benchmark::State& state) {
     Planner(map->graph, pedestrian()).save_prepared(path, map->path, {}, true);
     osmag::planning::LoadPreparedOptions options;
     if (state.range(0)) options.source_map = map->path;
+    options.in_place = state.range(1) != 0;
     for (auto _ : state) benchmark::DoNotOptimize(Planner::load_prepared(path, options).planner.get());
 }
-BENCHMARK(BM_LoadPreparedRealMap)->Arg(0)->Arg(1)->ArgName("check")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadPreparedRealMap)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->ArgNames({"check", "in_place"})
+    ->Unit(benchmark::kMillisecond);
 
 /// Planner::load_prepared of the real map as a program that starts, loads once and plans
 /// does it: each load in a child process forked from this one before it allocated
@@ -126,10 +133,14 @@ void BM_LoadPreparedGeneratedGrid(benchmark::State& state) {
         return state.SkipWithError("preparing the grid failed");
     // OSMAG_BENCH_HUGE_PAGES=1: LoadPreparedOptions::huge_pages (one run per process, as
     // for the default: the second load would reuse the first one's freed memory).
+    // OSMAG_BENCH_IN_PLACE=1: LoadPreparedOptions::in_place, likewise.
     osmag::planning::LoadPreparedOptions load_options;
     const char* huge = std::getenv("OSMAG_BENCH_HUGE_PAGES");
     load_options.huge_pages = huge && std::string(huge) == "1";
+    const char* in_place = std::getenv("OSMAG_BENCH_IN_PLACE");
+    load_options.in_place = in_place && std::string(in_place) == "1";
     state.counters["huge_pages"] = load_options.huge_pages ? 1 : 0;
+    state.counters["in_place"] = load_options.in_place ? 1 : 0;
     double load_ms = 0, check_ms = 0, route_ms = 0;
     for (auto _ : state) {
         auto t0 = std::chrono::steady_clock::now();

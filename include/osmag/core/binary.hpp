@@ -204,16 +204,23 @@ public:
         offset_ += n * sizeof(T);
     }
     /// What put_shared wrote: a view of the bytes in place when a keeper keeps them and
-    /// they are aligned for T in memory, else a copy. O(1) or O(n).
+    /// they are aligned for T in memory, else a copy (into `arena` when given: many small
+    /// arrays in a few chunks). O(1) or O(n).
     template <class T>
-    SharedArray<T> get_shared(const char* what) {
+    SharedArray<T> get_shared(const char* what, const std::shared_ptr<MonotonicArena>& arena = nullptr) {
         static_assert(std::is_trivially_copyable_v<T> && !std::is_same_v<T, bool> && alignof(T) <= 8);
         const std::size_t n = get_count(what, sizeof(T));
         align(8, what);
         const char* at = get_bytes(n * sizeof(T), what);
         if (viewable(at, alignof(T))) return SharedArray<T>(ArrayView<T>(reinterpret_cast<const T*>(at), n), keeper_);
+        if (n == 0) return {};
+        if (arena) {
+            void* copy = arena->allocate(n * sizeof(T));
+            std::memcpy(copy, at, n * sizeof(T));
+            return SharedArray<T>(ArrayView<T>(static_cast<const T*>(copy), n), arena);
+        }
         std::vector<T> values(n);
-        if (n) std::memcpy(values.data(), at, n * sizeof(T));
+        std::memcpy(values.data(), at, n * sizeof(T));
         return SharedArray<T>(std::move(values));
     }
     /// Skips the zeros BinaryWriter::align wrote (ArchiveError when they are not zeros).

@@ -297,12 +297,8 @@ public:
     /// from another format version, truncated, corrupt (checksum, or any index out of its
     /// table), stale (LoadPreparedOptions::source_map changed) or prepared for another
     /// profile or options than asked for. O(size).
-    /// The largest tables (cost matrices and crossing sites, the passage graph's edges,
-    /// the convex cells) stay in the mapping instead of being copied: the planner, and any
-    /// costs::AreaCosts copied from it, keep the file mapped (several processes loading one
-    /// file share those pages). Replacing the file (osmag prepare writes a new one and
-    /// renames it) is safe; truncating or rewriting it in place while it is loaded is not
-    /// (SIGBUS or changed tables, as with any mapped file).
+    /// With LoadPreparedOptions::in_place the largest tables stay in the mapping instead
+    /// of being copied (and the file must then not be rewritten in place while they live).
     static PreparedPlanner load_prepared(const std::string& path, const LoadPreparedOptions& options);
     static PreparedPlanner load_prepared(const std::string& path);
     /// The same from a prepared file's bytes in memory (they need not outlive the call);

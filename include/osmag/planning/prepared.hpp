@@ -89,6 +89,16 @@ struct LoadPreparedOptions {
     /// and in 338–513 ms when it did not, against 225–264 ms without (in the same hour);
     /// so it is off unless asked for (a machine whose free memory stays backed should gain).
     bool huge_pages = false;
+    /// Leave the largest tables in the file's mapping instead of copying them (the cost
+    /// matrices, crossings and reasons, the passage graph's edges, the convex cells: on the
+    /// 100,240-area campus 130 MB less fresh memory written, the load a quarter faster on
+    /// this project's VM; several processes loading one file share those pages). The
+    /// planner, and any costs::AreaCosts copied from it, then keep the file mapped: the
+    /// file must not be rewritten or truncated in place while they live (a truncated
+    /// mapping is SIGBUS, a rewritten one changed tables, unchecked). `osmag prepare`
+    /// writes a new file and renames it over the old, which is safe; `cp` and `scp` onto
+    /// the path are not (copy beside it, then `mv`). Off by default, as OSRM's `--mmap`.
+    bool in_place = false;
 };
 
 /// A loaded prepared planner and what it plans on. The map's document holds only the ways
