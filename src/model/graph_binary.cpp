@@ -218,7 +218,7 @@ AreaGraph::PassageTables AreaGraph::read_passage_tables(BinaryReader& in, std::s
     return t;
 }
 
-AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document,
+AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document, std::size_t ways,
                           const std::function<PassageTables()>& passage_tables) {
     AreaGraph g;
     g.document_ = &document;
@@ -232,7 +232,7 @@ AreaGraph AreaGraph::load(BinaryReader& in, const io::Document& document,
     if (area_count >= no_index || passage_count >= no_index) in.fail("too many elements");
     const auto areas = static_cast<std::uint32_t>(area_count), passages = static_cast<std::uint32_t>(passage_count);
     reserve_huge(g.areas_, areas);
-    for (AreaIndex a = 0; a < areas; ++a) g.areas_.push_back(get_area(in, a, areas, passages, document.ways.size()));
+    for (AreaIndex a = 0; a < areas; ++a) g.areas_.push_back(get_area(in, a, areas, passages, ways));
     g.roots_ = in.get_vector<AreaIndex>("roots");
     g.leaves_ = in.get_vector<AreaIndex>("leaves");
     in.check_indices(g.roots_, areas, "root");

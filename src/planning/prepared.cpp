@@ -162,14 +162,14 @@ void put_document_section(BinaryWriter& out, const io::Document& document) {
     }
 }
 
-void read_document_header(BinaryReader& in, io::Document& document) {
+std::size_t read_document_header(BinaryReader& in, io::Document& document) {
     document.source_name = in.get_string("source name");
-    const std::size_t ways = in.get_count("ways", 16);
-    reserve_huge(document.ways, ways);
-    document.ways.resize(ways);
+    return in.get_count("ways", 16);
 }
 
-void read_document_ways(BinaryReader& in, io::Document& document) {
+void read_document_ways(BinaryReader& in, io::Document& document, std::size_t count) {
+    reserve_huge(document.ways, count);
+    document.ways.resize(count);
     for (auto& way : document.ways) {
         way.id = in.get<io::ElementId>("way id");
         way.line = in.get<std::int32_t>("way line");

@@ -22,10 +22,11 @@ inline constexpr std::size_t prepared_prefix_size = 8 + 4 + 4 + 8 + 8;
 void put_info_section(BinaryWriter& out, const PreparedInfo& info);
 void get_info_section(BinaryReader& in, PreparedInfo& info);
 /// DOCU: the document's source name and way count, then each way's id, line and tags, in
-/// order. Read in two steps: the header (the ways sized: the graph can be read then), and
-/// the ways (beside the graph, on another thread), then reindexed.
+/// order. Read in two steps: the header (the source name; returns the way count, which is
+/// all the graph needs to be read), and the ways (beside the graph, on another thread:
+/// `count` of them, constructed there), then reindexed.
 void put_document_section(BinaryWriter& out, const io::Document& document);
-void read_document_header(BinaryReader& in, io::Document& document);
-void read_document_ways(BinaryReader& in, io::Document& document);
+std::size_t read_document_header(BinaryReader& in, io::Document& document);
+void read_document_ways(BinaryReader& in, io::Document& document, std::size_t count);
 
 }  // namespace osmag::planning

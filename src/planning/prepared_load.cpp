@@ -92,6 +92,7 @@ struct BesideLoad {
     PreparedPlanner& out;
     PlannerCore& core;
     BinaryReader& document;
+    std::size_t way_count;  ///< DOCU's header: the ways are constructed here
     BinaryReader& passage_tables;
     PreparedSections& sections;
     /// Set on every path when `read_passages`: the graph's load waits for it.
@@ -263,7 +264,7 @@ void BesideLoad::run(std::future<bool> tables_read) {
     std::exception_ptr passages_failed;
     if (read_passages) {
         try {
-            passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, out.map->document.ways.size()));
+            passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, way_count));
             file.release(passage_tables);
         } catch (...) {
             passages_failed = std::current_exception();
@@ -276,7 +277,7 @@ void BesideLoad::run(std::future<bool> tables_read) {
         throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
     if (passages_failed) std::rethrow_exception(passages_failed);
     if (!source.empty()) check_source(path, out.info, source);
-    read_document_ways(document, out.map->document);
+    read_document_ways(document, out.map->document, way_count);
     file.release(document);
     core.cells.read(sections.cells);
     if (!sections.cells.keeper()) file.release(sections.cells);  // else viewed in place
@@ -303,6 +304,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     PlannerCore& core = *planner.impl_;
     std::optional<BinaryReader> document, graph, passage_tables;
     std::optional<PreparedSections> sections;
+    std::size_t way_count = 0;
     try {
         document = payload.section("DOCU");
         graph = payload.section("GRPH");
@@ -310,7 +312,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
         sections = PreparedSections{payload.section("COST"), payload.section("PGRF"), payload.section("LAND"),
                                     payload.section("HIER"), payload.section("CELL"), payload.section("STAT")};
         payload.expect_end();
-        read_document_header(*document, out.map->document);
+        way_count = read_document_header(*document, out.map->document);
         core.graph = &out.map->graph;
         core.model = make_cost_model(out.info.profile);
         core.options = loaded_options(out.info, options);
@@ -325,15 +327,15 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     std::promise<model::AreaGraph::PassageTables> passages_read;
     auto passages_future = passages_read.get_future();
     const bool passages_beside = passage_tables->size() >= passages_beside_bytes;
-    BesideLoad beside{file,      path,           options,  source,        out, core, *document, *passage_tables,
-                      *sections, passages_read, passages_beside};
+    BesideLoad beside{file, path,           options,       source,        out, core, *document, way_count,
+                      *passage_tables, *sections, passages_read, passages_beside};
     auto side = std::async(std::launch::async,
                            [&beside, tables = locate_beside.get_future()]() mutable { beside.run(std::move(tables)); });
     std::exception_ptr failed;
     try {
-        out.map->graph = model::AreaGraph::load(*graph, out.map->document, [&] {
+        out.map->graph = model::AreaGraph::load(*graph, out.map->document, way_count, [&] {
             if (passages_beside) return passages_future.get();
-            auto tables = model::AreaGraph::read_passage_tables(*passage_tables, out.map->document.ways.size());
+            auto tables = model::AreaGraph::read_passage_tables(*passage_tables, way_count);
             file.release(*passage_tables);
             return tables;
         });

@@ -223,12 +223,13 @@ public:
     /// Reads what save_passage_tables() wrote, for a document of `ways` ways. Every index
     /// is checked against its bound (ArchiveError). Thread-safe. O(size).
     static PassageTables read_passage_tables(BinaryReader& in, std::size_t ways);
-    /// Reads what save() wrote, for `document` (its ways as when saved; it must outlive the
-    /// graph), then takes the other part from `passage_tables` (called once, when the rest
-    /// is read: it may wait for another thread's read_passage_tables), checked against the
-    /// rest. Every index is checked against its bound: a corrupt file throws ArchiveError.
-    /// The id and name indexes are built when first used. O(size).
-    static AreaGraph load(BinaryReader& in, const io::Document& document,
+    /// Reads what save() wrote, for `document` (its `ways` ways as when saved; it must
+    /// outlive the graph; only its address is taken here, so another thread may still be
+    /// reading its ways), then takes the other part from `passage_tables` (called once,
+    /// when the rest is read: it may wait for another thread's read_passage_tables),
+    /// checked against the rest. Every index is checked against its bound: a corrupt file
+    /// throws ArchiveError. The id and name indexes are built when first used. O(size).
+    static AreaGraph load(BinaryReader& in, const io::Document& document, std::size_t ways,
                           const std::function<PassageTables()>& passage_tables);
 
 private:
