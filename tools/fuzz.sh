@@ -105,12 +105,14 @@ printf 'a_y, a_x ,b_y,b_x\n1,2,3,4\n5,6,7,8\n9,10,11,12\n100,0,0,100\n' >"$seeds
 }
 
 # fuzz_prepared's seeds: patches of its valid prepared file (tools/fuzz/fuzz_prepared.cpp):
-# flags and a cut length, then (offset, byte) triples — none, a few, a checksummed one, a cut.
+# flags and a cut length, then (offset, byte) triples — none, a few, a checksummed one, one
+# read in place, a cut (in place).
 prepared_seeds() {
 rm -rf "$seeds-prepared"
 mkdir -p "$seeds-prepared"
 printf '\x00\xff\xff\xff' >"$seeds-prepared/unchanged"
 printf '\x01\xff\xff\xff\x10\x00\x07' >"$seeds-prepared/checksummed"
+printf '\x04\xff\xff\xff' >"$seeds-prepared/in-place"
 printf '\x02\xff\xff\xff\x20\x01\x00\x40\x02\xff\x00\x03\x80' >"$seeds-prepared/patched"
 printf '\x04\x00\x10\x00' >"$seeds-prepared/cut"
 }

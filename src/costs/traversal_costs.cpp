@@ -172,7 +172,7 @@ public:
             shrink_by_radius();
         } else if (polygon_.valid()) {
             for (std::size_t i = 0; i < n_; ++i)
-                if (c_.passage_status[i].empty()) result_->site_planner[i] = 0;
+                if (c_.passage_status[i].empty()) site_planner_[i] = 0;
             result_->planners.push_back(std::move(polygon_));
         }
         for (std::size_t k = 0; k < result_->planners.size(); ++k) solve_pairs(k);
@@ -183,6 +183,7 @@ public:
         c_.crossing_sites = SharedArray<Site>(std::move(sites_));
         c_.matrix = SharedArray<double>(std::move(matrix_));
         c_.reasons = SharedArray<std::uint8_t>(std::move(reasons_));
+        result_->site_planner = SharedArray<int>(std::move(site_planner_));
         return {std::move(result_), std::move(c_)};
     }
 
@@ -198,7 +199,7 @@ private:
         if (store_paths_) paths_.assign(n_ * n_, {});
         reasons_.assign(n_ * n_, 0);
         sites_.resize(n_);
-        result_->site_planner.assign(n_, -1);
+        site_planner_.assign(n_, -1);
     }
 
     void add_problem(const char* code, Severity severity, std::string message, std::vector<std::string> elements,
@@ -315,7 +316,7 @@ private:
         const Site at = Site::point(points_[i]);
         for (std::size_t k = 0; k < result_->planners.size(); ++k) {
             if (result_->planners[k].locate(at) != PointLocation::outside) {
-                result_->site_planner[i] = static_cast<int>(k);
+                site_planner_[i] = static_cast<int>(k);
                 sites_[i] = at;
                 return;
             }
@@ -333,7 +334,7 @@ private:
         std::vector<std::size_t> members;
         std::vector<Site> sites;
         for (std::size_t i = 0; i < n_; ++i) {
-            if (result_->site_planner[i] == static_cast<int>(k)) {
+            if (site_planner_[i] == static_cast<int>(k)) {
                 members.push_back(i);
                 sites.push_back(sites_[i]);
             }
@@ -387,6 +388,7 @@ private:
     std::vector<Site> sites_;
     std::vector<double> matrix_;
     std::vector<std::uint8_t> reasons_;
+    std::vector<int> site_planner_;  // result_'s, likewise
     PolygonShortestPaths polygon_;
     std::size_t n_ = 0;
     bool store_paths_ = false;

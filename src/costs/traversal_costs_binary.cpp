@@ -75,7 +75,7 @@ enum class RingSource : std::uint8_t { none = 0, polygon = 1, stored = 2 };
 // The view holds the costs (its area and passages are the current graph's after an update).
 void put_result(BinaryWriter& out, const AreaResult& r, const AreaCosts& view, double radius) {
     put_costs(out, view);
-    out.put_vector(r.site_planner);
+    out.put_shared(r.site_planner);
     const RingSource source = radius > 0        ? RingSource::stored
                               : r.ring_count() == 0 ? RingSource::none
                                                 : RingSource::polygon;
@@ -125,7 +125,7 @@ std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::Area
                                              const std::shared_ptr<MonotonicArena>& arena) {
     auto r = std::allocate_shared<AreaResult>(ArenaAllocator<AreaResult>(arena));
     view = get_costs(in, graph, arena);
-    r->site_planner = in.get_vector<int>("site planners");
+    r->site_planner = in.get_shared<int>("site planners", arena);
     get_rings(in, graph, view, *r);
     if (r->site_planner.size() != view.size()) in.fail("site planners: wrong size");
     for (const int k : r->site_planner)

@@ -55,7 +55,7 @@ struct AreaResult {
     const std::vector<LocalPoint>* borrowed_ring = nullptr;
     /// Per passage: the planner its crossing site (the view's `crossing_sites`) lies in,
     /// -1 when unusable.
-    std::vector<int> site_planner;
+    SharedArray<int> site_planner;  ///< a loaded planner's in place views the prepared file
     bool rebuild = false;                 // planners dropped: built from the rings on demand
     /// rebuild: the single planner's cleaned ring (free_space_outline), when it is valid;
     /// `outline` is empty when it is ring(0) (most are: the polygon is clean).

@@ -37,7 +37,7 @@ void costs_from(const PassageGraph& passages, PassageIndex source, std::vector<d
 void Landmarks::build(const PassageGraph& passages, std::size_t count) {
     const std::size_t np = passages.graph->passages().size();
     landmarks_.clear();
-    cost_.clear();
+    cost_ = {};
     std::vector<PassageIndex> candidates;
     for (PassageIndex p = 0; p < np; ++p)
         if (passages.has_edges(p)) candidates.push_back(p);
@@ -69,9 +69,10 @@ void Landmarks::build(const PassageGraph& passages, std::size_t count) {
         if (!(nearest[pick] > 0)) break;  // every candidate is a landmark's location
     }
     const std::size_t nl = landmarks_.size();
-    cost_.assign(np * nl, infinity);
+    std::vector<double> cost(np * nl, infinity);
     for (std::size_t l = 0; l < nl; ++l)
-        for (std::size_t p = 0; p < np; ++p) cost_[p * nl + l] = rows[l][p];
+        for (std::size_t p = 0; p < np; ++p) cost[p * nl + l] = rows[l][p];
+    cost_ = SharedArray<double>(std::move(cost));
 }
 
 void Landmarks::goal_costs(const std::vector<std::pair<PassageIndex, double>>& goals,

@@ -45,8 +45,8 @@ public:
 private:
     std::vector<PassageIndex> landmarks_;
     // A row of size() costs per passage, so that one bound reads one cache line; infinity
-    // where unreachable.
-    std::vector<double> cost_;
+    // where unreachable. A loaded planner's views the prepared file (SharedArray).
+    SharedArray<double> cost_;
 };
 
 }  // namespace osmag::planning

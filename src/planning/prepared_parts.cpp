@@ -101,12 +101,12 @@ void PassageGraph::load(BinaryReader& in) {
 
 void Landmarks::save(BinaryWriter& out) const {
     out.put_vector(landmarks_);
-    out.put_vector(cost_);
+    out.put_shared(cost_);
 }
 
 void Landmarks::load(BinaryReader& in, const PassageGraph& passages) {
     landmarks_ = in.get_vector<PassageIndex>("landmarks");
-    cost_ = in.get_vector<double>("landmark costs");
+    cost_ = in.get_shared<double>("landmark costs");
     const std::size_t np = passages.crossing.size();
     in.check_indices(landmarks_, static_cast<std::uint32_t>(np), "landmark");
     if (cost_.size() != np * landmarks_.size()) in.fail("landmark costs: wrong size");

@@ -144,7 +144,6 @@ TEST_CASE("shared array: owns a vector or views kept memory, copies share", "[co
     const double* where = values.data();
     const osmag::SharedArray<double> owned(std::move(values));
     CHECK(owned.data() == where);  // moved, not copied
-    CHECK_FALSE(owned.borrowed());
     REQUIRE(owned.size() == 3);
     CHECK(owned[1] == 2.5);
     CHECK(owned.at(2) == -3.0);
@@ -153,7 +152,6 @@ TEST_CASE("shared array: owns a vector or views kept memory, copies share", "[co
     CHECK(copy.data() == where);
     const auto keeper = std::make_shared<std::vector<double>>(std::vector<double>{1.0, 2.5, -3.0});
     const osmag::SharedArray<double> viewed(osmag::ArrayView<double>(keeper->data(), keeper->size()), keeper);
-    CHECK(viewed.borrowed());
     CHECK(viewed.data() == keeper->data());
     CHECK(keeper.use_count() == 2);
     CHECK(viewed == owned);
@@ -177,19 +175,25 @@ TEST_CASE("binary archive: aligned arrays are viewed in place when the bytes are
     CHECK(in.get<std::uint8_t>("nine") == 9);
     const auto viewed = in.get_shared<double>("values");
     CHECK(in.get<std::uint8_t>("seven") == 7);
-    CHECK(viewed.borrowed());
     CHECK(reinterpret_cast<const char*>(viewed.data()) == data + 8);
     CHECK(viewed == osmag::SharedArray<double>(std::vector<double>{0.5, 1e300}));
     // The same bytes not kept, or kept but misaligned in memory: copied.
     BinaryReader loose(data, out.bytes().size(), "loose");
     loose.get<std::uint8_t>("nine");
     const auto copied = loose.get_shared<double>("values");
-    CHECK_FALSE(copied.borrowed());
+    CHECK(reinterpret_cast<const char*>(copied.data()) != data + 8);
     CHECK(copied == viewed);
     const auto shifted = std::make_shared<std::string>(" " + out.bytes());
     BinaryReader odd(shifted->data() + 1, out.bytes().size(), "odd", 0, shifted);
     odd.get<std::uint8_t>("nine");
-    CHECK_FALSE(odd.get_shared<double>("values").borrowed());
+    CHECK(reinterpret_cast<const char*>(odd.get_shared<double>("values").data()) != shifted->data() + 9);
+    // Copied into an arena when one is given: the arena keeps them.
+    const auto arena = std::make_shared<osmag::MonotonicArena>();
+    BinaryReader into_arena(data, out.bytes().size(), "arena");
+    into_arena.get<std::uint8_t>("nine");
+    const auto in_arena = into_arena.get_shared<double>("values", arena);
+    CHECK(arena->bytes_used() == 16);
+    CHECK(in_arena == viewed);
     // Padding is counted from where the reader's bytes start in the file (origin).
     BinaryWriter later;
     later.bytes() = "abc";

@@ -2,8 +2,10 @@
 // prepared file (of a generated 1 × 2 × 2 grid: stairs, hierarchy, cells; for a point
 // robot or, with bit 1 of the first byte, a robot of radius 0.3 m, whose free-space rings
 // are stored) — a cut length, then (offset, byte) pairs — and loads it, mostly without
-// the payload checksum, so that the structure checks behind it are what is fuzzed. Only PreparedError may leave the
-// reader; a planner that loads answers a route, a table and its route graph.
+// the payload checksum, so that the structure checks behind it are what is fuzzed; with
+// bit 2 of the first byte from a file, in place (the tables view the mapping), else from
+// the bytes (copied). Only PreparedError may leave the reader; a planner that loads
+// answers a route, a table and its route graph.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -46,6 +48,16 @@ const std::string& prepared_bytes(bool radius) {
     return radius ? round : point;
 }
 
+/// The bytes loaded in place from a file of this process's (rewritten for each input: the
+/// planner of the one before is gone by then).
+osmag::planning::PreparedPlanner load_in_place(const std::string& bytes, osmag::planning::LoadPreparedOptions options) {
+    static const std::string path =
+        (fs::temp_directory_path() / ("osmag-fuzz-in-place-" + std::to_string(::getpid()) + ".osmagp")).string();
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    options.in_place = true;
+    return osmag::planning::Planner::load_prepared(path, options);
+}
+
 // A point inside leaf `k` (modulo the leaves): its first vertex pulled towards the third.
 osmag::planning::PlacePoint place(const osmag::model::AreaGraph& graph, std::size_t k) {
     const auto& leaves = graph.leaves();
@@ -60,8 +72,8 @@ osmag::planning::PlacePoint place(const osmag::model::AreaGraph& graph, std::siz
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace osmag;
     if (size < 4) return 0;
-    // Byte 0: bit 0 verifies the checksum, bit 1 takes the radius file; bytes 1-3: where
-    // to cut (0xffffff: nowhere).
+    // Byte 0: bit 0 verifies the checksum, bit 1 takes the radius file, bit 2 loads in
+    // place; bytes 1-3: where to cut (0xffffff: nowhere).
     std::string bytes = prepared_bytes(data[0] & 2);
     const bool verify = data[0] & 1;
     const std::size_t cut = data[1] | (data[2] << 8) | (std::size_t(data[3]) << 16);
@@ -73,11 +85,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     planning::LoadPreparedOptions options;
     options.verify_checksum = verify;
     try {
-        const auto loaded = planning::Planner::load_prepared_bytes(bytes, "fuzz.osmagp", options);
+        const auto loaded = (data[0] & 4) ? load_in_place(bytes, options)
+                                          : planning::Planner::load_prepared_bytes(bytes, "fuzz.osmagp", options);
         const auto& graph = loaded.map->graph;
         OSMAG_FUZZ_CHECK(loaded.planner != nullptr);
         if (graph.leaves().empty()) return 0;
-        const auto from = place(graph, data[0] >> 2), to = place(graph, size);
+        const auto from = place(graph, data[0] >> 3), to = place(graph, size);
         const auto route = loaded.planner->plan(from, to);
         if (route.found) OSMAG_FUZZ_CHECK(route.cost >= 0 && !route.path.empty());
         const auto table = loaded.planner->table({from, to}, {to});

@@ -29,7 +29,7 @@ public:
     }
     /// Views `view`, whose memory `owner` keeps alive.
     SharedArray(ArrayView<T> view, std::shared_ptr<const void> owner) noexcept
-        : view_(view), owner_(std::move(owner)), borrowed_(true) {}
+        : view_(view), owner_(std::move(owner)) {}
 
     const T* data() const noexcept { return view_.data(); }
     std::size_t size() const noexcept { return view_.size(); }
@@ -48,13 +48,10 @@ public:
         return std::equal(a.begin(), a.end(), b.begin(), b.end());
     }
     friend bool operator!=(const SharedArray& a, const SharedArray& b) { return !(a == b); }
-    /// Whether the elements are another object's memory (the view constructor).
-    bool borrowed() const noexcept { return borrowed_; }
 
 private:
     ArrayView<T> view_;
-    std::shared_ptr<const void> owner_;
-    bool borrowed_ = false;
+    std::shared_ptr<const void> owner_;  ///< what holds the elements (for an owned vector, it)
 };
 
 }  // namespace osmag

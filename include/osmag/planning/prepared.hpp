@@ -90,9 +90,9 @@ struct LoadPreparedOptions {
     /// so it is off unless asked for (a machine whose free memory stays backed should gain).
     bool huge_pages = false;
     /// Leave the largest tables in the file's mapping instead of copying them (the cost
-    /// matrices, crossings and reasons, the passage graph's edges, the convex cells: on the
-    /// 100,240-area campus 130 MB less fresh memory written, the load a quarter faster on
-    /// this project's VM; several processes loading one file share those pages). The
+    /// matrices, crossings and reasons, the passage graph's edges, the landmarks' rows, the
+    /// convex cells: less fresh memory written, docs/planning.md has the figures; several
+    /// processes loading one file share those pages). The
     /// planner, and any costs::AreaCosts copied from it, then keep the file mapped: the
     /// file must not be rewritten or truncated in place while they live (a truncated
     /// mapping is SIGBUS, a rewritten one changed tables, unchecked). `osmag prepare`
