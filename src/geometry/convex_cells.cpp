@@ -327,6 +327,19 @@ ArrayView<T> view_at(const std::byte* block, std::size_t offset, std::size_t cou
     return ArrayView<T>(reinterpret_cast<const T*>(block + offset), count);
 }
 
+/// `bytes` of `arena` when given, else a block of their own; `storage` then holds them.
+std::byte* allocate_block(std::size_t bytes, const std::shared_ptr<MonotonicArena>& arena,
+                          std::shared_ptr<const void>& storage) {
+    if (arena) {
+        storage = arena;
+        return static_cast<std::byte*>(arena->allocate(bytes));
+    }
+    std::shared_ptr<std::byte> own(new std::byte[bytes], std::default_delete<std::byte[]>());
+    std::byte* block = own.get();
+    storage = std::move(own);
+    return block;
+}
+
 template <class T>
 void copy_at(std::byte* block, std::size_t offset, const std::vector<T>& values) {
     if (!values.empty()) std::memcpy(block + offset, values.data(), values.size() * sizeof(T));
@@ -362,15 +375,7 @@ ConvexCells::ConvexCells(const Impl& im, const std::shared_ptr<MonotonicArena>& 
     cell_count_ = static_cast<std::uint32_t>(im.boxes.size());
     cell_vertex_count_ = static_cast<std::uint32_t>(im.cell_vertices.size());
     const BlockOffsets o = block_offsets(vertex_count_, cell_count_, cell_vertex_count_);
-    std::byte* block = nullptr;
-    if (arena) {
-        block = static_cast<std::byte*>(arena->allocate(o.end));
-        storage_ = arena;
-    } else {
-        std::shared_ptr<std::byte> own(new std::byte[o.end], std::default_delete<std::byte[]>());
-        block = own.get();
-        storage_ = std::move(own);
-    }
+    std::byte* block = allocate_block(o.end, arena, storage_);
     std::memset(block, 0, o.end);  // the padding too: a prepared file's bytes are defined
     copy_at(block, 0, im.vertices);
     copy_at(block, o.boxes, im.boxes);
@@ -610,15 +615,7 @@ ConvexCells ConvexCells::load(BinaryReader& in, const std::shared_ptr<MonotonicA
         cells.block_ = reinterpret_cast<const std::byte*>(at);
         cells.storage_ = in.keeper();
     } else {
-        std::byte* block = nullptr;
-        if (arena) {
-            block = static_cast<std::byte*>(arena->allocate(bytes));
-            cells.storage_ = arena;
-        } else {
-            std::shared_ptr<std::byte> own(new std::byte[bytes], std::default_delete<std::byte[]>());
-            block = own.get();
-            cells.storage_ = std::move(own);
-        }
+        std::byte* block = allocate_block(bytes, arena, cells.storage_);
         std::memcpy(block, at, bytes);
         cells.block_ = block;
     }

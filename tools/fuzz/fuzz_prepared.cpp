@@ -51,11 +51,15 @@ const std::string& prepared_bytes(bool radius) {
 /// The bytes loaded in place from a file of this process's (rewritten for each input: the
 /// planner of the one before is gone by then).
 osmag::planning::PreparedPlanner load_in_place(const std::string& bytes, osmag::planning::LoadPreparedOptions options) {
-    static const std::string path =
-        (fs::temp_directory_path() / ("osmag-fuzz-in-place-" + std::to_string(::getpid()) + ".osmagp")).string();
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    struct TempFile {
+        std::string path =
+            (fs::temp_directory_path() / ("osmag-fuzz-in-place-" + std::to_string(::getpid()) + ".osmagp")).string();
+        ~TempFile() { std::remove(path.c_str()); }
+    };
+    static const TempFile file;
+    std::ofstream(file.path, std::ios::binary | std::ios::trunc) << bytes;
     options.in_place = true;
-    return osmag::planning::Planner::load_prepared(path, options);
+    return osmag::planning::Planner::load_prepared(file.path, options);
 }
 
 // A point inside leaf `k` (modulo the leaves): its first vertex pulled towards the third.
