@@ -98,6 +98,7 @@ struct LoadPreparedOptions {
     /// mapping is SIGBUS, a rewritten one changed tables, unchecked). `osmag prepare`
     /// writes a new file and renames it over the old, which is safe; `cp` and `scp` onto
     /// the path are not (copy beside it, then `mv`). Off by default, as OSRM's `--mmap`.
+    /// Planner::load_prepared_bytes ignores it (its bytes need not outlive the call).
     bool in_place = false;
 };
 
