@@ -1,10 +1,18 @@
 // osmag prepare, and plan / table on its file: the same answers as from the XML, the
 // file's own profile unless another is named (then refused), a stale file refused, a
-// missing source map warned about, the output never overwritten without -O.
+// missing source map warned about, the output never overwritten without -O; a bus error
+// (a prepared file truncated under a command) reported, exit 2.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "support/support.hpp"
 
@@ -121,4 +129,31 @@ TEST_CASE("osmag prepare: refusals", "[planning][prepared][cli]") {
         CHECK(other.exit_code == 2);
         CHECK(other.err.find("was prepared for profile") != std::string::npos);
     }
+}
+
+TEST_CASE("osmag: a bus error (a prepared file truncated under a command) is a fatal error, exit 2", "[cli][prepared]") {
+    // The tool reads prepared files in place; the kernel's SIGBUS for a truncated mapping
+    // is sent here by hand to a command that waits on a FIFO it reads as its map.
+    const std::string dir = osmag::test::temp_dir();
+    const std::string fifo = dir + "/map.osm", err_path = dir + "/stderr";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const pid_t pid = osmag::test::start_cli({"info", fifo}, dir + "/stdout", err_path);
+    // Once the handler is installed (SigCgt names SIGBUS), the signal.
+    const auto handles_bus_errors = [pid] {
+        std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+        for (std::string line; std::getline(status, line);)
+            if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGBUS - 1)) & 1;
+        return 0ull;
+    };
+    for (int k = 0; k < 500 && !handles_bus_errors(); ++k) ::usleep(10000);
+    REQUIRE(handles_bus_errors());
+    REQUIRE(::kill(pid, SIGBUS) == 0);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    std::ifstream err(err_path);
+    const std::string text{std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>()};
+    CHECK(text == "osmag: fatal: a mapped input file was truncated while in use (SIGBUS); do not rewrite a prepared "
+                  "planner file in place while a command reads it (copy beside it, then mv)\n");
 }

@@ -103,9 +103,7 @@ void write_text(const std::string& path, const std::string& text) {
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-CliResult run_cli(const std::vector<std::string>& args) {
-    const std::string dir = temp_dir();
-    const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
+int start_cli(const std::vector<std::string>& args, const std::string& out_path, const std::string& err_path) {
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
@@ -124,6 +122,13 @@ CliResult run_cli(const std::vector<std::string>& args) {
         ::execv(program.c_str(), argv.data());
         ::_exit(127);
     }
+    return pid;
+}
+
+CliResult run_cli(const std::vector<std::string>& args) {
+    const std::string dir = temp_dir();
+    const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
+    const pid_t pid = start_cli(args, out_path, err_path);
     int status = 0;
     ::waitpid(pid, &status, 0);
     CliResult result;

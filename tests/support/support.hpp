@@ -50,6 +50,9 @@ struct CliResult {
 /// Runs build/bin/osmag with `args` (each passed as one argument, no shell), stdin from
 /// /dev/null, and captures stdout, stderr and the exit code.
 CliResult run_cli(const std::vector<std::string>& args);
+/// Starts build/bin/osmag with `args`, stdin from /dev/null, stdout and stderr into the
+/// files at those paths, and returns its process id without waiting (the caller waits).
+int start_cli(const std::vector<std::string>& args, const std::string& out_path, const std::string& err_path);
 
 }  // namespace osmag::test
 
