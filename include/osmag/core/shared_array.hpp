@@ -4,8 +4,8 @@
 // into fresh memory, which on virtual machines costs a page fault per 4 KiB page.
 #pragma once
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -42,7 +42,6 @@ public:
         if (i >= size()) throw std::out_of_range("SharedArray::at: index out of range");
         return view_[i];
     }
-    ArrayView<T> view() const noexcept { return view_; }
     /// Element by element.
     friend bool operator==(const SharedArray& a, const SharedArray& b) {
         return std::equal(a.begin(), a.end(), b.begin(), b.end());
