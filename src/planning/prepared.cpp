@@ -264,7 +264,7 @@ public:
         const std::size_t prefix = std::min(bytes.size(), in_prefix);  // not checksummed
         checksum_.update(bytes.data() + prefix, bytes.size() - prefix);
         file_.write(bytes);
-        buffer_.flushed();
+        buffer_.drop_written();
     }
 
     /// Fills in the header's payload size and checksum, then puts the file in place.

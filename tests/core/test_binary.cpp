@@ -197,7 +197,7 @@ TEST_CASE("binary archive: aligned arrays are viewed in place when the bytes are
     // Padding is counted from where the reader's bytes start in the file (origin).
     BinaryWriter later;
     later.bytes() = "abc";
-    later.flushed();
+    later.drop_written();
     CHECK(later.position() == 3);
     later.align(8);
     CHECK(later.bytes() == std::string(5, '\0'));

@@ -127,11 +127,11 @@ public:
     }
     /// Zeros up to a multiple of `unit` (a power of two) bytes from the start of the file.
     void align(std::size_t unit) { bytes_.append((unit - position() % unit) % unit, '\0'); }
-    /// Where the next byte goes, counted from the start of the file (flushed() bytes too).
-    std::size_t position() const noexcept { return flushed_ + bytes_.size(); }
+    /// Where the next byte goes, counted from the start of the file (dropped bytes too).
+    std::size_t position() const noexcept { return dropped_ + bytes_.size(); }
     /// Empties the buffer once its bytes are in the file; position() goes on counting.
-    void flushed() {
-        flushed_ += bytes_.size();
+    void drop_written() {
+        dropped_ += bytes_.size();
         bytes_.clear();
     }
     void put_bools(const std::vector<bool>& values);
@@ -154,7 +154,7 @@ public:
 
 private:
     std::string bytes_;
-    std::size_t flushed_ = 0;
+    std::size_t dropped_ = 0;  ///< bytes emptied by drop_written()
 };
 
 /// Reads what BinaryWriter wrote from a byte range it does not own. Every get checks the
