@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -138,18 +139,18 @@ TEST_CASE("osmag: a bus error (a prepared file truncated under a command) is a f
     const std::string fifo = dir + "/map.osm", err_path = dir + "/stderr";
     REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
     const pid_t pid = osmag::test::start_cli({"info", fifo}, dir + "/stdout", err_path);
-    // Once the handler is installed (SigCgt names SIGBUS), the signal.
-    const auto handles_bus_errors = [pid] {
-        std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-        for (std::string line; std::getline(status, line);)
-            if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGBUS - 1)) & 1;
-        return 0ull;
-    };
-    for (int k = 0; k < 500 && !handles_bus_errors(); ++k) ::usleep(10000);
-    REQUIRE(handles_bus_errors());
+    // Once the command has opened the FIFO, it runs the CLI's main (not the forked test
+    // process, whose sanitizer may catch SIGBUS too) and waits to read it: the signal.
+    int writer = -1;
+    for (int k = 0; k < 1000 && writer < 0; ++k) {
+        writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);  // ENXIO until a reader opens it
+        if (writer < 0) ::usleep(10000);
+    }
+    REQUIRE(writer >= 0);
     REQUIRE(::kill(pid, SIGBUS) == 0);
     int status = 0;
     REQUIRE(::waitpid(pid, &status, 0) == pid);
+    ::close(writer);
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 2);
     std::ifstream err(err_path);
