@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <exception>
@@ -81,20 +82,48 @@ struct PreparedLoader {
 
 namespace {
 
+/// What either thread reads once its own part is done (PreparedLoader::load): the
+/// document's ways, the cells, then the point index, each taken by the thread that is
+/// free first (which one varies from run to run with what the machine's memory costs).
+struct LateParts {
+    const MappedFile& file;
+    PreparedPlanner& out;
+    PlannerCore& core;
+    BinaryReader& document;
+    std::size_t way_count;  ///< DOCU's header
+    BinaryReader& cells;
+    std::atomic<int> next{0};
+    std::atomic<bool> stop{false};  ///< set when either thread fails: the load is lost
+
+    /// Reads parts until none is left. `index_here()` says whether the point index is
+    /// built here, once the cost tables are read (the second thread waits for them).
+    template <class IndexHere>
+    void take(IndexHere index_here) {
+        for (int k = 0; !stop && (k = next.fetch_add(1)) < 3;) {
+            if (k == 0) {
+                read_document_ways(document, out.map->document, way_count);
+                file.release(document);
+            } else if (k == 1) {
+                core.cells.read(cells);
+                if (!cells.keeper()) file.release(cells);  // else viewed in place
+            } else if (index_here()) {
+                core.locator.build(core.passages);
+            }
+        }
+    }
+};
+
 /// What the loader's second thread reads (PreparedLoader::load): the graph's passage
-/// tables first on a large map, then the checksums, the document's ways and the cells, and, when `tables_read` says
-/// so, the point index.
+/// tables first on a large map, then the checksums, then what is left of the late parts.
 struct BesideLoad {
     const MappedFile& file;
     const std::string& path;
     const LoadPreparedOptions& options;
     const std::string& source;  ///< the source map to checksum, or empty
     PreparedPlanner& out;
-    PlannerCore& core;
-    BinaryReader& document;
-    std::size_t way_count;  ///< DOCU's header: the ways are constructed here
+    std::size_t way_count;
     BinaryReader& passage_tables;
-    PreparedSections& sections;
+    LateParts& late;
     /// Set on every path when `read_passages`: the graph's load waits for it.
     std::promise<model::AreaGraph::PassageTables>& passages_read;
     bool read_passages;
@@ -277,17 +306,13 @@ void BesideLoad::run(std::future<bool> tables_read) {
         throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
     if (passages_failed) std::rethrow_exception(passages_failed);
     if (!source.empty()) check_source(path, out.info, source);
-    read_document_ways(document, out.map->document, way_count);
-    file.release(document);
-    core.cells.read(sections.cells);
-    if (!sections.cells.keeper()) file.release(sections.cells);  // else viewed in place
-    if (tables_read.get()) core.locator.build(core.passages);
+    late.take([&tables_read] { return tables_read.get(); });
 }
 
 // The graph and the search tables are read on this thread; beside them, on a second one,
-// the graph's passages and node tables (first: the graph waits for them), the checksums
-// (the payload's, the source map's), the document's ways, the cells, and, once this
-// thread has the cost tables, the point index. Every section is checked on its
+// the graph's passages and node tables (first: the graph waits for them) and the checksums
+// (the payload's, the source map's). Then both take the late parts: the document's ways,
+// the cells and, once the cost tables are read, the point index. Every section is checked on its
 // own (bounds, indices), so reading before the checksum is known is safe; a checksum
 // mismatch is reported in preference to what it caused.
 PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_ptr<const void>& keeper,
@@ -327,10 +352,16 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     std::promise<model::AreaGraph::PassageTables> passages_read;
     auto passages_future = passages_read.get_future();
     const bool passages_beside = passage_tables->size() >= passages_beside_bytes;
-    BesideLoad beside{file, path,           options,       source,        out, core, *document, way_count,
-                      *passage_tables, *sections, passages_read, passages_beside};
-    auto side = std::async(std::launch::async,
-                           [&beside, tables = locate_beside.get_future()]() mutable { beside.run(std::move(tables)); });
+    LateParts late{file, out, core, *document, way_count, sections->cells};
+    BesideLoad beside{file, path, options, source, out, way_count, *passage_tables, late, passages_read, passages_beside};
+    auto side = std::async(std::launch::async, [&beside, &late, tables = locate_beside.get_future()]() mutable {
+        try {
+            beside.run(std::move(tables));
+        } catch (...) {
+            late.stop = true;
+            throw;
+        }
+    });
     std::exception_ptr failed;
     try {
         out.map->graph = model::AreaGraph::load(*graph, out.map->document, way_count, [&] {
@@ -346,7 +377,9 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
         locate_beside.set_value(located_beside);
         core.load_search(*sections);
         if (!keeper) file.release(sections->passages);  // else the edges are viewed in place
+        late.take([located_beside] { return located_beside; });
     } catch (...) {
+        late.stop = true;
         failed = std::current_exception();
         try {
             locate_beside.set_value(false);
