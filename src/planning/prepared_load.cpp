@@ -259,6 +259,41 @@ PlannerOptions loaded_options(const PreparedInfo& info, const LoadPreparedOption
     }
 }
 
+/// The payload's sections, in the order they are written.
+struct PayloadSections {
+    BinaryReader document, graph, passage_tables;
+    PreparedSections rest;
+};
+
+PayloadSections open_sections(BinaryReader& payload) {
+    PayloadSections s{payload.section("DOCU"), payload.section("GRPH"), payload.section("GPAS"),
+                      PreparedSections{payload.section("COST"), payload.section("PGRF"), payload.section("LAND"),
+                                       payload.section("HIER"), payload.section("CELL"), payload.section("STAT")}};
+    payload.expect_end();
+    return s;
+}
+
+/// After the first thread's part: the second's joined (its failure, the checksum's, first),
+/// the request checked, the first's failure reported, then what needs both parts.
+void join_and_finish(std::future<void>& side, const std::exception_ptr& failed, const std::string& path,
+                     const LoadPreparedOptions& options, const PreparedPlanner& out, PlannerCore& core,
+                     const PreparedSections& sections, bool build_locator) {
+    try {
+        side.get();
+    } catch (...) {
+        rethrow_prepared(std::current_exception(), path);
+    }
+    // Known good now (checksum, source): a mismatch is the profile's, not damage's.
+    check_request(path, out.info, options);
+    if (failed) rethrow_prepared(failed, path);
+    try {
+        if (build_locator) core.locator.build(core.passages);
+        core.finish_load(sections);
+    } catch (...) {
+        rethrow_prepared(std::current_exception(), path);
+    }
+}
+
 }  // namespace
 
 bool is_prepared_file(const std::string& path) {
@@ -327,23 +362,19 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     out.map->path = path;
     Planner planner;
     PlannerCore& core = *planner.impl_;
-    std::optional<BinaryReader> document, graph, passage_tables;
-    std::optional<PreparedSections> sections;
+    std::optional<PayloadSections> opened;
     std::size_t way_count = 0;
     try {
-        document = payload.section("DOCU");
-        graph = payload.section("GRPH");
-        passage_tables = payload.section("GPAS");
-        sections = PreparedSections{payload.section("COST"), payload.section("PGRF"), payload.section("LAND"),
-                                    payload.section("HIER"), payload.section("CELL"), payload.section("STAT")};
-        payload.expect_end();
-        way_count = read_document_header(*document, out.map->document);
+        opened.emplace(open_sections(payload));
+        way_count = read_document_header(opened->document, out.map->document);
         core.graph = &out.map->graph;
         core.model = make_cost_model(out.info.profile);
         core.options = loaded_options(out.info, options);
     } catch (...) {
         rethrow_prepared(std::current_exception(), path);
     }
+    BinaryReader &document = opened->document, &graph = opened->graph, &passage_tables = opened->passage_tables;
+    PreparedSections& sections = opened->rest;
     // Set once on every path, so the side never waits forever: true when the tables are
     // read and the map is large enough for the point index to be worth a hand-over (on a
     // small map the hand-over costs more than the index: about 0.1 ms of the real map's 0.8).
@@ -351,9 +382,10 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     bool located_beside = false;
     std::promise<model::AreaGraph::PassageTables> passages_read;
     auto passages_future = passages_read.get_future();
-    const bool passages_beside = passage_tables->size() >= passages_beside_bytes;
-    LateParts late{file, out, core, *document, way_count, sections->cells};
-    BesideLoad beside{file, path, options, source, out, way_count, *passage_tables, late, passages_read, passages_beside};
+    const bool passages_beside = passage_tables.size() >= passages_beside_bytes;
+    LateParts late{file, out, core, document, way_count, sections.cells};
+    BesideLoad beside{file,           path, options,      source,       out,
+                      way_count,      passage_tables, late, passages_read, passages_beside};
     auto side = std::async(std::launch::async, [&beside, &late, tables = locate_beside.get_future()]() mutable {
         try {
             beside.run(std::move(tables));
@@ -364,42 +396,29 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     });
     std::exception_ptr failed;
     try {
-        out.map->graph = model::AreaGraph::load(*graph, out.map->document, way_count, [&] {
+        out.map->graph = model::AreaGraph::load(graph, out.map->document, way_count, [&] {
             if (passages_beside) return passages_future.get();
-            auto tables = model::AreaGraph::read_passage_tables(*passage_tables, way_count);
-            file.release(*passage_tables);
+            auto tables = model::AreaGraph::read_passage_tables(passage_tables, way_count);
+            file.release(passage_tables);
             return tables;
         });
-        file.release(*graph);
-        core.load_costs(*sections);
-        if (!keeper) file.release(sections->costs);  // else the matrices are viewed in place
+        file.release(graph);
+        core.load_costs(sections);
+        if (!keeper) file.release(sections.costs);  // else the matrices are viewed in place
         located_beside = out.map->graph.areas().size() >= locate_beside_areas;
         locate_beside.set_value(located_beside);
-        core.load_search(*sections);
-        if (!keeper) file.release(sections->passages);  // else the edges are viewed in place
+        core.load_search(sections);
+        if (!keeper) file.release(sections.passages);  // else the edges are viewed in place
         late.take([located_beside] { return located_beside; });
     } catch (...) {
         late.stop = true;
         failed = std::current_exception();
         try {
             locate_beside.set_value(false);
-        } catch (const std::future_error&) {  // already set: load_search failed
+        } catch (const std::future_error&) {  // already set: load_search or a late part failed
         }
     }
-    try {
-        side.get();
-    } catch (...) {
-        rethrow_prepared(std::current_exception(), path);
-    }
-    // Known good now (checksum, source): a mismatch is the profile's, not damage's.
-    check_request(path, out.info, options);
-    if (failed) rethrow_prepared(failed, path);
-    try {
-        if (!located_beside) core.locator.build(core.passages);
-        core.finish_load(*sections);
-    } catch (...) {
-        rethrow_prepared(std::current_exception(), path);
-    }
+    join_and_finish(side, failed, path, options, out, core, sections, !located_beside);
     out.planner = std::make_unique<Planner>(std::move(planner));
     return out;
 }
