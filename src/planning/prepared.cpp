@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -170,11 +171,16 @@ std::size_t read_document_header(BinaryReader& in, io::Document& document) {
 void read_document_ways(BinaryReader& in, io::Document& document, std::size_t count) {
     reserve_huge(document.ways, count);
     document.ways.resize(count);
+    // In place, the tag blocks are viewed in the file (a list copies its block to change it).
+    std::optional<io::TagBlockViewer> viewer;
+    if (in.keeper()) viewer.emplace(in.keeper());
     for (auto& way : document.ways) {
         way.id = in.get<io::ElementId>("way id");
         way.line = in.get<std::int32_t>("way line");
+        const std::size_t bytes = in.get_count("tags");
+        const std::string_view block(in.get_bytes(bytes, "tags"), bytes);
         try {
-            way.tags = io::TagList::from_packed(in.get_string("tags"));
+            way.tags = viewer ? viewer->view(block) : io::TagList::from_packed(block);
         } catch (const std::invalid_argument& e) {
             in.fail(e.what());
         }

@@ -102,7 +102,7 @@ struct LateParts {
         for (int k = 0; !stop && (k = next.fetch_add(1)) < 3;) {
             if (k == 0) {
                 read_document_ways(document, out.map->document, way_count);
-                file.release(document);
+                if (!document.keeper()) file.release(document);  // else the tags are viewed in place
             } else if (k == 1) {
                 core.cells.read(cells);
                 if (!cells.keeper()) file.release(cells);  // else viewed in place

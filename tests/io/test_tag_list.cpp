@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -128,16 +129,24 @@ TEST_CASE("tag list: random edits keep it equal to a vector of tags", "[io][tags
             list.erase(i);
         }
         if (step % 97 == 0) list.shrink_to_fit();
+        if (step % 113 == 0) {  // edits go on from a view (a change copies its block first)
+            const auto kept = std::make_shared<const std::string>(list.packed());
+            const osmag::io::TagBlockViewer viewer(kept);
+            list = viewer.view(*kept);
+            CHECK(list.is_view() == !model.empty());
+        }
         check_holds(list, model);
     }
 }
 
 TEST_CASE("tag list: from_packed refuses every block packed() cannot give", "[io][tags]") {
-    const std::string good = TagList{{"k", "v"}, {"key", "value"}}.packed();
+    const std::string good(TagList{{"k", "v"}, {"key", "value"}}.packed());
     CHECK(TagList::from_packed(good) == TagList{{"k", "v"}, {"key", "value"}});
     const auto refuses = [](std::string bytes, const char* why) {
         INFO(why);
-        CHECK_THROWS_AS(TagList::from_packed(std::move(bytes)), std::invalid_argument);
+        CHECK_THROWS_AS(TagList::from_packed(bytes), std::invalid_argument);
+        const osmag::io::TagBlockViewer viewer(std::make_shared<int>(0));
+        CHECK_THROWS_AS(viewer.view(bytes), std::invalid_argument);
     };
     refuses(std::string("\x01\x00", 2), "shorter than its count");
     refuses(std::string(4, '\0'), "an empty list as a block");
@@ -150,4 +159,50 @@ TEST_CASE("tag list: from_packed refuses every block packed() cannot give", "[io
     std::string huge = good;
     huge[3] = '\x7f';  // a count of two billion
     refuses(huge, "a count the block cannot hold");
+}
+
+TEST_CASE("tag list: a view of a kept block, its copies and changes, and the owner's lifetime", "[io][tags]") {
+    const std::vector<Tag> tags{{"osmAG:type", "area"}, {"name", "room 1"}};
+    bool freed = false;
+    const auto* bytes = new std::string(TagList{{"osmAG:type", "area"}, {"name", "room 1"}}.packed());
+    std::shared_ptr<const void> owner(bytes, [&freed](const std::string* b) {
+        freed = true;
+        delete b;
+    });
+    TagList view;
+    {
+        const osmag::io::TagBlockViewer viewer(std::move(owner));
+        view = viewer.view(*bytes);
+        CHECK(viewer.view("").empty());
+        CHECK_FALSE(viewer.view("").is_view());
+    }
+    // The list keeps the owner after the viewer, and reads the block where it is.
+    CHECK_FALSE(freed);
+    CHECK(view.is_view());
+    CHECK(view.packed().data() == bytes->data());
+    check_holds(view, tags);
+    TagList copy = view;  // shares the block
+    CHECK(copy.is_view());
+    CHECK(copy.packed().data() == bytes->data());
+    TagList moved = std::move(copy);
+    CHECK(moved.packed().data() == bytes->data());
+    CHECK(copy.empty());  // NOLINT(bugprone-use-after-move): a moved-from list is empty
+    moved.set_value(1, "room 2");  // a change copies first
+    CHECK_FALSE(moved.is_view());
+    check_holds(moved, {{"osmAG:type", "area"}, {"name", "room 2"}});
+    check_holds(view, tags);
+    TagList appended = view;
+    appended.push_back({"level", "1"});
+    CHECK_FALSE(appended.is_view());
+    check_holds(appended, {{"osmAG:type", "area"}, {"name", "room 1"}, {"level", "1"}});
+    TagList shrunk = view;
+    shrunk.shrink_to_fit();  // nothing to give back: still the view
+    CHECK(shrunk.is_view());
+    shrunk.clear();
+    CHECK(shrunk.empty());
+    CHECK_FALSE(shrunk.is_view());
+    CHECK_FALSE(freed);
+    view = TagList{};  // the last view gone: the owner goes with it
+    CHECK(freed);
+    check_holds(appended, {{"osmAG:type", "area"}, {"name", "room 1"}, {"level", "1"}});
 }

@@ -517,9 +517,19 @@ TEST_CASE("prepared planner: in place, the largest tables stay in the file, and 
         return in_mapping_of(c.matrix.data(), small.path) && in_mapping_of(c.crossing_sites.data(), small.path);
     };
     CHECK(std::all_of(tables.begin(), tables.end(), in_file));
+    // So do the ways' tag blocks.
+    const auto& ways = loaded.map->document.ways;
+    REQUIRE(ways.size() > 20);
+    const auto tags_in_file = [&](const io::Way& w) {
+        return w.tags.is_view() && in_mapping_of(w.tags.packed().data(), small.path);
+    };
+    CHECK(std::all_of(ways.begin(), ways.end(), [&](const io::Way& w) { return w.tags.empty() || tags_in_file(w); }));
     const auto copied = planning::Planner::load_prepared(small.path);
     const auto& copies = copied.planner->costs().areas();
     CHECK(std::none_of(copies.begin(), copies.end(), in_file));
+    const auto& copied_ways = copied.map->document.ways;
+    CHECK(std::none_of(copied_ways.begin(), copied_ways.end(), tags_in_file));
+    CHECK(copied_ways[0].tags == ways[0].tags);
     check_same_planner(built, *copied.planner, 20);
     const auto from_bytes = planning::Planner::load_prepared_bytes(file_bytes(small.path), small.path, {});
     const auto& from_memory = from_bytes.planner->costs().areas();

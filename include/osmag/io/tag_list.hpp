@@ -9,11 +9,16 @@
 #include <cstring>
 #include <initializer_list>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
 namespace osmag::io {
+
+namespace detail {
+struct TagBlockKeeper;
+}
 
 /// A tag as a list hands it out: views of the list's characters, valid until the list
 /// changes or goes away.
@@ -33,7 +38,9 @@ struct Tag {
 
 /// Tags in order, keys not necessarily unique (a file's duplicates are kept). Reading is
 /// O(1) per tag; every change rewrites the block, O(size of the list), which suits the
-/// few tags of an element. Tagless lists allocate nothing.
+/// few tags of an element. Tagless lists allocate nothing. A list owns its block, or views
+/// one that a TagBlockViewer's owner keeps alive (a prepared file read in place): copies
+/// of a view share it, and a change copies it first. 24 bytes.
 class TagList {
 public:
     class const_iterator {
@@ -88,8 +95,18 @@ public:
 
     TagList() = default;
     TagList(std::initializer_list<TagView> tags);
+    TagList(const TagList& other);
+    TagList(TagList&& other) noexcept : data_(other.data_), size_(other.size_), capacity_(other.capacity_),
+                                        keeper_(other.keeper_) {
+        other.forget();
+    }
+    TagList& operator=(const TagList& other);
+    TagList& operator=(TagList&& other) noexcept;
+    ~TagList() {
+        if (data_) release();
+    }
 
-    std::size_t size() const noexcept { return packed_.empty() ? 0 : word(0); }
+    std::size_t size() const noexcept { return size_ == 0 ? 0 : word(0); }
     bool empty() const noexcept { return size() == 0; }
     /// Precondition: i < size().
     TagView operator[](std::size_t i) const noexcept { return {piece(2 * i), piece(2 * i + 1)}; }
@@ -107,7 +124,7 @@ public:
     void set_value(std::size_t i, std::string_view value);
     /// Removes tag i, moving the later ones up. Precondition: i < size().
     void erase(std::size_t i);
-    void clear() noexcept { packed_.clear(); }
+    void clear() noexcept;
     /// Room for `tags` more tags of `characters` more characters in all.
     void reserve(std::size_t tags, std::size_t characters);
     /// Gives back the room that appending left over.
@@ -123,7 +140,7 @@ public:
     std::optional<std::size_t> position(std::string_view key) const noexcept {
         const std::size_t n = size();
         if (n == 0) return std::nullopt;
-        const char* text = packed_.data() + text_begin();
+        const char* text = data_ + text_begin();
         std::uint32_t begin = 0;
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint32_t key_end = word(1 + 2 * i);
@@ -134,32 +151,59 @@ public:
     }
 
     /// The block itself (count, ends, characters; host byte order), for the prepared file.
-    const std::string& packed() const noexcept { return packed_; }
-    /// A list from a block packed() gave. Throws std::invalid_argument, with what is wrong,
-    /// for any other bytes: a count or an end that does not fit, ends out of order.
-    static TagList from_packed(std::string packed);
+    std::string_view packed() const noexcept { return {data_, size_}; }
+    /// A list from a copy of a block packed() gave. Throws std::invalid_argument, with what
+    /// is wrong, for any other bytes: a count or an end that does not fit, ends out of order.
+    static TagList from_packed(std::string_view packed);
+    /// Whether the list views a block it does not own (TagBlockViewer).
+    bool is_view() const noexcept { return keeper_ != nullptr; }
 
-    friend bool operator==(const TagList& a, const TagList& b) noexcept { return a.packed_ == b.packed_; }
+    friend bool operator==(const TagList& a, const TagList& b) noexcept { return a.packed() == b.packed(); }
     friend bool operator!=(const TagList& a, const TagList& b) noexcept { return !(a == b); }
 
 private:
+    friend class TagBlockViewer;
     // Layout: u32 count n, then n * 2 u32 ends (key 0, value 0, key 1, ...) counted from
-    // the first character, then the characters. Empty: no bytes at all.
-    std::string packed_;
+    // the first character, then the characters. Empty: no bytes at all (size_ 0).
+    // Owned: data_ is this list's new char[capacity_]. Viewed: keeper_ is set, capacity_ 0.
+    const char* data_ = nullptr;
+    std::uint32_t size_ = 0;
+    std::uint32_t capacity_ = 0;
+    detail::TagBlockKeeper* keeper_ = nullptr;
 
     std::uint32_t word(std::size_t k) const noexcept {
         std::uint32_t value;
-        std::memcpy(&value, packed_.data() + 4 * k, 4);
+        std::memcpy(&value, data_ + 4 * k, 4);
         return value;
     }
     std::size_t text_begin() const noexcept { return 4 + 8 * size(); }
     /// Key (even k) or value (odd k) number k / 2.
     std::string_view piece(std::size_t k) const noexcept {
         const std::size_t begin = k == 0 ? 0 : word(k), end = word(k + 1);
-        return std::string_view(packed_).substr(text_begin() + begin, end - begin);
+        return {data_ + text_begin() + begin, end - begin};
     }
     /// The list rebuilt with tag `changed` left out (value null) or its value replaced.
     void rebuild(std::size_t changed, const std::string_view* value);
+    /// An owned block of exactly `bytes` (>= size_) holding the list: a view copied.
+    void own(std::size_t bytes);
+    void release() noexcept;  ///< the block freed or its keeper let go; fields left as they were
+    void forget() noexcept { data_ = nullptr, size_ = 0, capacity_ = 0, keeper_ = nullptr; }
+};
+
+/// Makes lists that view tag blocks in memory `owner` keeps alive (a prepared planner file
+/// read in place) instead of copying each. The lists keep the owner until the last of them
+/// goes, through one count of their own (an atomic add per list, no block per list).
+class TagBlockViewer {
+public:
+    explicit TagBlockViewer(std::shared_ptr<const void> owner);
+    ~TagBlockViewer();
+    TagBlockViewer(const TagBlockViewer&) = delete;
+    TagBlockViewer& operator=(const TagBlockViewer&) = delete;
+    /// from_packed's checks, then a list that views `packed` (which `owner` keeps in place).
+    TagList view(std::string_view packed) const;
+
+private:
+    detail::TagBlockKeeper* keeper_;
 };
 
 }  // namespace osmag::io
