@@ -23,6 +23,11 @@ struct TagBlockKeeper {
 
 namespace {
 
+/// One holder fewer; the keeper (and its hold on the owner) goes with the last.
+void let_go(detail::TagBlockKeeper* keeper) noexcept {
+    if (keeper->holders.fetch_sub(1, std::memory_order_acq_rel) == 1) delete keeper;
+}
+
 constexpr std::size_t max_block = std::numeric_limits<std::uint32_t>::max();
 
 /// Whether `text` views characters of `block` (std::less: a total order on pointers).
@@ -97,11 +102,8 @@ TagList& TagList::operator=(TagList&& other) noexcept {
 }
 
 void TagList::release() noexcept {
-    if (!keeper_) {
-        delete[] const_cast<char*>(data_);  // owned: this list's new char[]
-    } else if (keeper_->holders.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-        delete keeper_;
-    }
+    if (keeper_) let_go(keeper_);
+    else delete[] const_cast<char*>(data_);  // owned: this list's new char[]
 }
 
 void TagList::own(std::size_t bytes) {
@@ -201,9 +203,7 @@ TagBlockViewer::TagBlockViewer(std::shared_ptr<const void> owner) : keeper_(new 
     keeper_->owner = std::move(owner);
 }
 
-TagBlockViewer::~TagBlockViewer() {
-    if (keeper_->holders.fetch_sub(1, std::memory_order_acq_rel) == 1) delete keeper_;
-}
+TagBlockViewer::~TagBlockViewer() { let_go(keeper_); }
 
 TagList TagBlockViewer::view(std::string_view packed) const {
     check_block(packed);
