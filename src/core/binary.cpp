@@ -198,14 +198,18 @@ void BinaryReader::align(std::size_t unit, const char* what) {
         if (at[k] != 0) fail(std::string("padding before ") + what + " is not zeros");
 }
 
-BinaryReader BinaryReader::section(const char (&tag)[5]) {
+BinaryReader BinaryReader::section(const char (&tag)[5]) { return section(tag, {}); }
+
+BinaryReader BinaryReader::section(const char (&tag)[5], std::string_view name) {
     need(12, tag);
     if (std::memcmp(data_ + offset_, tag, 4) != 0) fail(std::string("expected section ") + tag);
     offset_ += 4;
     const auto length = get<std::uint64_t>(tag);
     need(length, tag);
-    BinaryReader inner(data_ + offset_, static_cast<std::size_t>(length), context_ + " section " + tag,
-                       origin_ + offset_, keeper_);
+    std::string context = context_ + " section " + tag;
+    if (!name.empty()) context.append(" ").append(name);
+    BinaryReader inner(data_ + offset_, static_cast<std::size_t>(length), std::move(context), origin_ + offset_,
+                       keeper_);
     offset_ += static_cast<std::size_t>(length);
     return inner;
 }

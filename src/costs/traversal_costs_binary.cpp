@@ -2,8 +2,15 @@
 // (planning/prepared.hpp). Nothing of CGAL's is stored: an area's free space (its polygon,
 // or with a radius the components of the area shrunk by it) is rebuilt from its rings
 // when a query needs it.
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <limits>
+#include <mutex>
 #include <optional>
+#include <stdexcept>
 
 #include "osmag/core/arena.hpp"
 #include "osmag/core/binary.hpp"
@@ -135,13 +142,33 @@ std::shared_ptr<const AreaResult> get_result(BinaryReader& in, const model::Area
 
 }  // namespace
 
-void TraversalCosts::save(BinaryWriter& out) const {
+namespace {
+
+/// Cost tables per chunk of the file: a campus's 100,000 tables make about fifty chunks,
+/// which two threads share evenly; a chunk's header (12 bytes) is lost in its tables.
+constexpr std::size_t tables_per_chunk = 2048;
+/// Fewer bytes than the smallest table takes (its counts, flags and area: 39), so that
+/// a corrupt count cannot ask for more tables than the section could hold.
+constexpr std::size_t least_table_bytes = 32;
+
+}  // namespace
+
+void TraversalCosts::save(BinaryWriter& out) const { save(out, tables_per_chunk); }
+
+void TraversalCosts::save(BinaryWriter& out, std::size_t per_chunk) const {
+    if (per_chunk == 0) throw std::invalid_argument("TraversalCosts::save: no tables per chunk");
     out.put(impl_->options.radius);
     out.put(impl_->options.snap_distance);
     out.put_size(impl_->options.store_paths_max_passages);
-    out.put_count(impl_->areas.size());
-    for (std::size_t k = 0; k < impl_->results.size(); ++k)
-        put_result(out, *impl_->results[k], impl_->areas[k], impl_->options.radius);
+    const std::size_t count = impl_->areas.size();
+    out.put_count(count);
+    out.put_count(per_chunk);
+    for (std::size_t first = 0; first < count; first += per_chunk) {
+        const std::size_t opened = out.begin_section("CTAB");
+        for (std::size_t k = first; k < std::min(count, first + per_chunk); ++k)
+            put_result(out, *impl_->results[k], impl_->areas[k], impl_->options.radius);
+        out.end_section(opened);
+    }
     const CostStats& s = impl_->stats;
     for (const std::size_t n : {s.areas, s.areas_with_pairs, s.pairs, s.unreachable_pairs, s.recomputed, s.reused})
         out.put_size(n);
@@ -149,30 +176,55 @@ void TraversalCosts::save(BinaryWriter& out) const {
     for (const auto& [code, n] : s.unreachable_by_reason) out.put_string(code), out.put_size(n);
 }
 
-void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
-    Impl next;
+class TraversalCosts::SharedLoad {
+public:
+    explicit SharedLoad(const model::AreaGraph& g) : graph(g) {}
+
+    const model::AreaGraph& graph;
+    Impl next;                          ///< filled table by table, at the tables' own slots
+    std::size_t per_chunk = 0;
+    std::vector<BinaryReader> chunks;   ///< each read by the one thread that took it
+    std::vector<std::exception_ptr> errors;  ///< per chunk
+    std::atomic<std::size_t> next_chunk{0};
+    /// The first chunk known to be damaged: later ones are not read (an earlier one's
+    /// error is still found, so the error reported does not depend on the threads).
+    std::atomic<std::size_t> first_failed{std::numeric_limits<std::size_t>::max()};
+    std::mutex mutex;
+    std::condition_variable all_read;
+    std::size_t chunks_done = 0;        ///< guarded by `mutex`
+
+    void read_chunk(std::size_t k, const std::shared_ptr<MonotonicArena>& arena) {
+        BinaryReader& in = chunks[k];
+        const std::size_t first = k * per_chunk, last = std::min(next.areas.size(), first + per_chunk);
+        for (std::size_t i = first; i < last; ++i) next.results[i] = get_result(in, graph, next.areas[i], arena);
+        in.expect_end();
+    }
+    void note_failure(std::size_t k) noexcept {
+        errors[k] = std::current_exception();
+        for (std::size_t seen = first_failed; k < seen && !first_failed.compare_exchange_weak(seen, k);) {
+        }
+    }
+};
+
+std::shared_ptr<TraversalCosts::SharedLoad> TraversalCosts::begin_load(BinaryReader& in,
+                                                                       const model::AreaGraph& graph) {
+    auto load = std::make_shared<SharedLoad>(graph);
+    Impl& next = load->next;
     next.options.radius = in.get<double>("radius");
     next.options.snap_distance = in.get<double>("snap distance");
     next.options.store_paths_max_passages = in.get<std::uint64_t>("stored paths");
     if (!(next.options.radius >= 0.0 && next.options.radius < 1e6)) in.fail("radius out of range");
-    const std::size_t count = in.get_count("cost tables");
+    const std::size_t count = in.get_count("cost tables", least_table_bytes);
+    load->per_chunk = in.get_count("cost tables per chunk");
+    if (load->per_chunk == 0) in.fail("no cost tables per chunk");
+    const std::size_t chunks = (count + load->per_chunk - 1) / load->per_chunk;
+    for (std::size_t k = 0; k < chunks; ++k)
+        load->chunks.push_back(in.section("CTAB", std::to_string(k + 1) + " of " + std::to_string(chunks)));
+    load->errors.resize(load->chunks.size());
     reserve_huge(next.areas, count);
-    next.results.reserve(count);
+    next.areas.resize(count);
+    next.results.resize(count);
     next.slot_of_area.assign(graph.areas().size(), Impl::no_slot);
-    // The results and the views' arrays (when they are not viewed in the file) share one
-    // arena: a few chunks, not heap blocks per area.
-    const auto arena = std::make_shared<MonotonicArena>();
-    for (std::size_t k = 0; k < count; ++k) {
-        AreaCosts view;
-        auto result = get_result(in, graph, view, arena);
-        const auto& a = graph.area(view.area);
-        if (!a.is_leaf() || !model::is_free_space(a.type) || next.slot(view.area))
-            in.fail("cost table for an area that has none");
-        next.slot_of_area[view.area] = static_cast<std::uint32_t>(k);
-        next.areas.push_back(std::move(view));
-        next.results.push_back(std::move(result));
-    }
-    next.unkeyed = &graph;
     CostStats& s = next.stats;
     for (std::size_t* n : {&s.areas, &s.areas_with_pairs, &s.pairs, &s.unreachable_pairs, &s.recomputed, &s.reused})
         *n = in.get<std::uint64_t>("cost counts");
@@ -182,7 +234,50 @@ void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
         s.unreachable_by_reason[std::move(code)] = in.get<std::uint64_t>("reason count");
     }
     in.expect_end();
+    return load;
+}
+
+void TraversalCosts::read_chunks(SharedLoad& load) noexcept {
+    // This thread's arena for the results and the arrays not viewed in the file (an arena
+    // has one writer at a time); the results keep it alive.
+    std::shared_ptr<MonotonicArena> arena;
+    for (std::size_t k = 0; (k = load.next_chunk.fetch_add(1)) < load.chunks.size();) {
+        if (k < load.first_failed) {
+            try {
+                if (!arena) arena = std::make_shared<MonotonicArena>();
+                load.read_chunk(k, arena);
+            } catch (...) {
+                load.note_failure(k);
+            }
+        }
+        const std::lock_guard<std::mutex> lock(load.mutex);
+        if (++load.chunks_done == load.chunks.size()) load.all_read.notify_all();
+    }
+}
+
+void TraversalCosts::finish_load(SharedLoad& load) {
+    read_chunks(load);
+    {
+        std::unique_lock<std::mutex> lock(load.mutex);
+        load.all_read.wait(lock, [&load] { return load.chunks_done == load.chunks.size(); });
+    }
+    for (const auto& error : load.errors)
+        if (error) std::rethrow_exception(error);
+    Impl& next = load.next;
+    for (std::size_t k = 0; k < next.areas.size(); ++k) {
+        const AreaIndex area = next.areas[k].area;
+        const auto& a = load.graph.area(area);
+        if (!a.is_leaf() || !model::is_free_space(a.type) || next.slot(area))
+            load.chunks[k / load.per_chunk].fail("cost table for an area that has none");
+        next.slot_of_area[area] = static_cast<std::uint32_t>(k);
+    }
+    next.unkeyed = &load.graph;
     *impl_ = std::move(next);
+}
+
+void TraversalCosts::load(BinaryReader& in, const model::AreaGraph& graph) {
+    const auto shared = begin_load(in, graph);
+    finish_load(*shared);
 }
 
 }  // namespace osmag::costs

@@ -52,16 +52,19 @@ struct PlannerCore {
     std::size_t update(const model::AreaGraph& next);
     void build_hierarchy();
     /// The parts after the graph in the prepared planner file (prepared.cpp), one section
-    /// each. Loading (graph, model and options set) runs load_costs, then load_search;
+    /// each. Loading (graph, model and options set) runs begin_costs, the cost tables'
+    /// chunks (TraversalCosts::read_chunks, on both of the loader's threads), finish_costs,
+    /// then load_search;
     /// the cells are read (AreaCells::read on sections.cells) and, on a large map, once
-    /// load_costs is done, the point index is built by whichever of the loader's two
+    /// finish_costs is done, the point index is built by whichever of the loader's two
     /// threads is free first, maybe beside load_search (locator.build reads only the graph
     /// and the passage graph's tables, which load_search leaves alone; a small map's is
     /// built after the join); then finish_load checks the cells against the tables and
     /// rebuilds the diagnostics.
     /// `section_written` runs after each section (the file writer empties `out` there).
     void save(BinaryWriter& out, const std::function<void()>& section_written) const;
-    void load_costs(PreparedSections& sections);
+    std::shared_ptr<costs::TraversalCosts::SharedLoad> begin_costs(PreparedSections& sections);
+    void finish_costs(PreparedSections& sections, costs::TraversalCosts::SharedLoad& load);
     void load_search(PreparedSections& sections);
     void finish_load(const PreparedSections& sections);
 

@@ -227,8 +227,12 @@ void PlannerCore::save(BinaryWriter& out, const std::function<void()>& section_w
     section_written();
 }
 
-void PlannerCore::load_costs(PreparedSections& in) {
-    costs.load(in.costs, *graph);
+std::shared_ptr<costs::TraversalCosts::SharedLoad> PlannerCore::begin_costs(PreparedSections& in) {
+    return costs::TraversalCosts::begin_load(in.costs, *graph);
+}
+
+void PlannerCore::finish_costs(PreparedSections& in, costs::TraversalCosts::SharedLoad& load) {
+    costs.finish_load(load);
     // As build() computes them for this profile: an update() recomputes with these options.
     if (costs.options().radius != model->radius_m() || costs.options().store_paths_max_passages != stored_paths())
         in.costs.fail("cost tables computed for another robot radius than the profile's");

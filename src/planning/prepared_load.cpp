@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -83,8 +84,10 @@ struct PreparedLoader {
 namespace {
 
 /// What either thread reads once its own part is done (PreparedLoader::load): the
-/// document's ways, the cells, then the point index, each taken by the thread that is
-/// free first (which one varies from run to run with what the machine's memory costs).
+/// document's ways, the cells and the point index, each taken by the thread that is free
+/// first (which one varies from run to run with what the machine's memory costs), and
+/// between them a share of the cost tables once their load has begun: the first thread
+/// waits for those.
 struct LateParts {
     const MappedFile& file;
     PreparedPlanner& out;
@@ -92,6 +95,8 @@ struct LateParts {
     BinaryReader& document;
     std::size_t way_count;  ///< DOCU's header
     BinaryReader& cells;
+    /// The cost tables' load once the first thread has begun it (null if it failed first).
+    std::shared_future<std::shared_ptr<costs::TraversalCosts::SharedLoad>> costs_begun;
     std::atomic<int> next{0};
     std::atomic<bool> stop{false};  ///< set when either thread fails: the load is lost
 
@@ -99,22 +104,32 @@ struct LateParts {
     /// built here, once the cost tables are read (the second thread waits for them).
     template <class IndexHere>
     void take(IndexHere index_here) {
-        for (int k = 0; !stop && (k = next.fetch_add(1)) < 3;) {
+        for (int k = 0; !stop && (help_with_costs(false), k = next.fetch_add(1)) < 4;) {
             if (k == 0) {
                 read_document_ways(document, out.map->document, way_count);
                 if (!document.keeper()) file.release(document);  // else the tags are viewed in place
             } else if (k == 1) {
                 core.cells.read(cells);
                 if (!cells.keeper()) file.release(cells);  // else viewed in place
+            } else if (k == 2) {
+                help_with_costs(true);
             } else if (index_here()) {
                 core.locator.build(core.passages);
             }
         }
     }
+
+    /// Reads the cost tables' chunks no thread has taken yet, if their load has begun
+    /// (`wait`: once it has).
+    void help_with_costs(bool wait) {
+        if (!wait && costs_begun.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+        if (const auto& load = costs_begun.get()) costs::TraversalCosts::read_chunks(*load);
+    }
 };
 
 /// What the loader's second thread reads (PreparedLoader::load): the graph's passage
-/// tables first on a large map, then the checksums, then what is left of the late parts.
+/// tables first on a large map, then the checksums, then what is left of the late parts
+/// (on a large map, usually while the first thread reads the cost tables).
 struct BesideLoad {
     const MappedFile& file;
     const std::string& path;
@@ -347,7 +362,8 @@ void BesideLoad::run(std::future<bool> tables_read) {
 // The graph and the search tables are read on this thread; beside them, on a second one,
 // the graph's passages and node tables (first: the graph waits for them) and the checksums
 // (the payload's, the source map's). Then both take the late parts: the document's ways,
-// the cells and, once the cost tables are read, the point index. Every section is checked on its
+// the cells, the cost tables' chunks the first thread has not taken yet and, once the
+// cost tables are read, the point index. Every section is checked on its
 // own (bounds, indices), so reading before the checksum is known is safe; a checksum
 // mismatch is reported in preference to what it caused.
 PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_ptr<const void>& keeper,
@@ -383,7 +399,8 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     std::promise<model::AreaGraph::PassageTables> passages_read;
     auto passages_future = passages_read.get_future();
     const bool passages_beside = passage_tables.size() >= passages_beside_bytes;
-    LateParts late{file, out, core, document, way_count, sections.cells};
+    std::promise<std::shared_ptr<costs::TraversalCosts::SharedLoad>> costs_begun;
+    LateParts late{file, out, core, document, way_count, sections.cells, costs_begun.get_future().share()};
     BesideLoad beside{file,           path, options,      source,       out,
                       way_count,      passage_tables, late, passages_read, passages_beside};
     auto side = std::async(std::launch::async, [&beside, &late, tables = locate_beside.get_future()]() mutable {
@@ -403,7 +420,10 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
             return tables;
         });
         file.release(graph);
-        core.load_costs(sections);
+        const auto cost_load = core.begin_costs(sections);
+        costs_begun.set_value(cost_load);
+        costs::TraversalCosts::read_chunks(*cost_load);
+        core.finish_costs(sections, *cost_load);
         if (!keeper) file.release(sections.costs);  // else the matrices are viewed in place
         located_beside = out.map->graph.areas().size() >= locate_beside_areas;
         locate_beside.set_value(located_beside);
@@ -416,6 +436,10 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
         try {
             locate_beside.set_value(false);
         } catch (const std::future_error&) {  // already set: load_search or a late part failed
+        }
+        try {
+            costs_begun.set_value(nullptr);
+        } catch (const std::future_error&) {  // already set: the cost tables or later failed
         }
     }
     join_and_finish(side, failed, path, options, out, core, sections, !located_beside);

@@ -366,9 +366,11 @@ TEST_CASE("Cost tables read back refuse passages that are not their area's, each
     tc.compute(graph);
     BinaryWriter out;
     tc.save(out);
-    // The first table: after radius, snap distance, stored paths (8 bytes each) and the
-    // table count (4), its area (4), then its passages' count (4) and indices (4 each).
-    const std::size_t area_at = 28, count_at = 32, first_at = 36;
+    // The first table: after radius, snap distance, stored paths (8 bytes each), the
+    // table count and the tables per chunk (4 each) and the first chunk's tag (4) and
+    // length (8), its area (4), then its passages' count (4) and indices (4 each).
+    const std::size_t area_at = 44, count_at = 48, first_at = 52;
+    REQUIRE(out.bytes().compare(32, 4, "CTAB") == 0);
     std::uint32_t area = 0, count = 0;
     std::memcpy(&area, out.bytes().data() + area_at, 4);
     std::memcpy(&count, out.bytes().data() + count_at, 4);

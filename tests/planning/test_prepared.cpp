@@ -255,6 +255,11 @@ TEST_CASE("prepared planner: a map of ten thousand areas loads back query for qu
     // Its passage section (GPAS) is large enough to be read on the second thread, whose
     // failure is reported as the checksum's when the checksum is checked.
     const std::string bytes = file_bytes(file);
+    // Its cost tables are in chunks of 2,048, which both of the loader's threads read.
+    std::size_t chunks = 0;
+    for (std::size_t k = bytes.find("CTAB"); k != std::string::npos; k = bytes.find("CTAB", k + 4)) ++chunks;
+    CHECK(chunks == (built.costs().areas().size() + 2047) / 2048);
+    CHECK(chunks >= 4);
     const std::size_t gpas = bytes.find("GPAS");
     REQUIRE(gpas != std::string::npos);
     std::uint64_t length = 0;

@@ -254,6 +254,8 @@ public:
     /// The next section, which must have `tag`: a reader over its bytes alone (named
     /// "<context> section TAG" in errors); this one moves past it.
     BinaryReader section(const char (&tag)[5]);
+    /// The same, named "<context> section TAG <name>" (one of many sections of a tag).
+    BinaryReader section(const char (&tag)[5], std::string_view name);
     /// Fails unless every byte was read.
     void expect_end() const {
         if (!at_end()) fail("unread bytes at the end of the section");

@@ -193,10 +193,28 @@ public:
     /// what each area's free space is built from (its polygon, or with a radius the rings
     /// of its shrunk components), not the shortest-path structures. O(size).
     void save(BinaryWriter& out) const;
+    /// save() with this many tables in each chunk of the file (≥ 1; save() puts 2,048,
+    /// which shares a campus's tables evenly between two loading threads).
+    void save(BinaryWriter& out, std::size_t tables_per_chunk) const;
     /// Reads what save() wrote for `graph` (the graph it was computed on, as loaded): every
     /// index and size is checked (ArchiveError). The next update() reuses the tables (it
     /// keys them on `graph` then, which must still be alive). O(size).
     void load(BinaryReader& in, const model::AreaGraph& graph);
+
+    /// load() shared between threads: the tables are stored in chunks, which any thread
+    /// may read (read_chunks), while begin_load's caller reads its share and finish_load
+    /// puts them together. The result, and the error a damaged file gives (the first
+    /// damaged chunk's), are those of load().
+    class SharedLoad;
+    /// Reads what comes before and after the chunks and finds the chunks; reads none.
+    /// `graph` must outlive the load. O(number of chunks).
+    static std::shared_ptr<SharedLoad> begin_load(BinaryReader& in, const model::AreaGraph& graph);
+    /// Reads chunks no thread has taken yet until none is left. Thread-safe; never throws
+    /// (an error is kept for finish_load). O(size of the chunks read).
+    static void read_chunks(SharedLoad& load) noexcept;
+    /// Waits for the chunks other threads are reading, checks the whole (each table's area
+    /// a free-space leaf, once) and takes it; throws ArchiveError as load() would. Once.
+    void finish_load(SharedLoad& load);
 
 private:
     struct Impl;

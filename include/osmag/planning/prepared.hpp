@@ -20,8 +20,8 @@ namespace osmag::planning {
 
 /// The layout version this osmag writes and reads; any other is refused (2: robots with a
 /// radius; 3: no build times; 4: edge runs; 5: packed tags; 6: the passages in GPAS;
-/// 7: the edges and cells aligned, to be viewed in place).
-inline constexpr std::uint32_t prepared_format_version = 7;
+/// 7: the edges and cells aligned, to be viewed in place; 8: the cost tables in chunks).
+inline constexpr std::uint32_t prepared_format_version = 8;
 
 /// A file that cannot serve as this planner, and why.
 class PreparedError : public std::runtime_error {
