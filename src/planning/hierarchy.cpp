@@ -65,7 +65,7 @@ class ChildGraph {
 public:
     explicit ChildGraph(std::size_t passage_count) : local_(passage_count, none) {}
 
-    void build(const PassageGraph& passages, const std::vector<Summary>& summaries, const model::Area& area,
+    void build(const PassageGraph& passages, const Hierarchy& hierarchy, const model::Area& area,
                const std::vector<PassageIndex>& boundary) {
         for (PassageIndex p : nodes_) local_[p] = none;
         nodes_.clear();
@@ -73,7 +73,7 @@ public:
         for (PassageIndex p : boundary) node_of(p);
         for (AreaIndex c : area.children) {
             if (passages.graph->area(c).is_leaf()) add_leaf(passages, c);
-            else add_table(summaries[c], c);
+            else add_table(hierarchy.summary(c), c);
         }
     }
 
@@ -169,7 +169,13 @@ private:
 
 void Hierarchy::build(const PassageGraph& passages, PlannerStats& stats) {
     const auto& graph = *passages.graph;
-    summaries_.assign(graph.areas().size(), Summary{});
+    slot_.assign(graph.areas().size(), no_summary);
+    summaries_.clear();
+    for (const auto& area : graph.areas()) {
+        if (area.is_leaf()) continue;
+        slot_[area.index] = static_cast<std::uint32_t>(summaries_.size());
+        summaries_.emplace_back();  // all before the tables: references into them stay valid
+    }
     stats.hierarchy_areas = 0;
     stats.boundary_pairs = 0;
     auto boundary = boundary_passages(passages);
@@ -177,7 +183,7 @@ void Hierarchy::build(const PassageGraph& passages, PlannerStats& stats) {
     for (AreaIndex m : post_order(graph)) {
         const auto& area = graph.area(m);
         if (area.is_leaf()) continue;
-        auto& s = summaries_[m];
+        auto& s = summaries_[slot_[m]];
         auto& b = boundary[m];
         std::sort(b.begin(), b.end());
         b.erase(std::unique(b.begin(), b.end()), b.end());
@@ -188,7 +194,7 @@ void Hierarchy::build(const PassageGraph& passages, PlannerStats& stats) {
         s.cost.assign(nb * nb, infinity);
         s.offset.assign(nb * nb + 1, 0);
         if (nb == 0) continue;
-        children.build(passages, summaries_, area, b);
+        children.build(passages, *this, area, b);
         std::vector<std::vector<Summary::Step>> routes(nb * nb);
         for (std::size_t i = 0; i < nb; ++i) children.route_from(i, s, routes);
         for (std::size_t k = 0; k < nb * nb; ++k) {
@@ -202,7 +208,7 @@ void Hierarchy::build(const PassageGraph& passages, PlannerStats& stats) {
 
 void Hierarchy::expand(const PassageGraph& passages, AreaIndex area, std::size_t i, std::size_t j,
                        std::vector<Hop>& hops) const {
-    const auto& s = summaries_[area];
+    const auto& s = summary(area);
     const std::size_t nb = s.boundary.size();
     const std::size_t k = i * nb + j;
     PassageIndex from = s.boundary[i];

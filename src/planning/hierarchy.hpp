@@ -52,14 +52,24 @@ public:
     void save(BinaryWriter& out) const;
     void load(BinaryReader& in, const PassageGraph& passages);
 
-    bool empty() const noexcept { return summaries_.empty(); }
-    const Summary& summary(AreaIndex area) const { return summaries_[area]; }
+    bool empty() const noexcept { return slot_.empty(); }
+    /// The area's summary: an invalid, empty one for a leaf. Precondition: !empty() and
+    /// `area` is the graph's. O(1).
+    const Summary& summary(AreaIndex area) const {
+        const std::uint32_t k = slot_[area];
+        return k == no_summary ? leaf_ : summaries_[k];
+    }
     /// Appends the leaf hops of the route from boundary passage i to j of `area`.
     void expand(const PassageGraph& passages, AreaIndex area, std::size_t i, std::size_t j,
                 std::vector<Hop>& hops) const;
 
 private:
-    std::vector<Summary> summaries_;  // per area; valid for non-leaves
+    static constexpr std::uint32_t no_summary = ~std::uint32_t{0};
+    // On the 100,240-area campus 4,221 areas have children: the leaves' summaries would be
+    // 10 MB of empty tables to build, write and read.
+    std::vector<std::uint32_t> slot_;  ///< per area: its summary in summaries_, or no_summary
+    std::vector<Summary> summaries_;   ///< the non-leaves', in area order
+    Summary leaf_;                     ///< what a leaf has: none
 };
 
 }  // namespace osmag::planning

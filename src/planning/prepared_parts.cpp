@@ -117,8 +117,12 @@ void Landmarks::load(BinaryReader& in, const PassageGraph& passages) {
 // --- Hierarchy --------------------------------------------------------------------------
 
 void Hierarchy::save(BinaryWriter& out) const {
+    out.put_count(slot_.size());
     out.put_count(summaries_.size());
-    for (const auto& s : summaries_) {
+    for (AreaIndex a = 0; a < slot_.size(); ++a) {
+        if (slot_[a] == no_summary) continue;
+        const Summary& s = summaries_[slot_[a]];
+        out.put(a);
         out.put_bool(s.valid);
         out.put_vector(s.boundary);
         out.put_vector(s.cost);
@@ -127,43 +131,62 @@ void Hierarchy::save(BinaryWriter& out) const {
     }
 }
 
+namespace {
+
+void get_summary(BinaryReader& in, Summary& s, std::uint32_t passages) {
+    s.valid = in.get_bool("summary");
+    s.boundary = in.get_vector<PassageIndex>("boundary");
+    s.cost = in.get_vector<double>("boundary costs");
+    s.offset = in.get_vector<std::uint32_t>("boundary routes");
+    s.hops = in.get_vector<Summary::Step>("boundary steps");
+    in.check_indices(s.boundary, passages, "boundary passage");
+    for (const double c : s.cost) in.check_cost(c, "boundary cost");
+    if (!std::is_sorted(s.boundary.begin(), s.boundary.end())) in.fail("boundary not sorted");
+    const std::size_t nb = s.boundary.size();
+    if (s.cost.size() != nb * nb || (s.valid && s.offset.size() != nb * nb + 1)) in.fail("summary tables: wrong size");
+    for (std::size_t k = 0; k + 1 < s.offset.size(); ++k)
+        if (s.offset[k] > s.offset[k + 1]) in.fail("summary routes not ascending");
+    if (!s.offset.empty() && (s.offset.front() != 0 || s.offset.back() != s.hops.size()))
+        in.fail("summary routes do not cover the steps");
+}
+
+}  // namespace
+
 void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
+    const model::AreaGraph& graph = *passages.graph;
     const std::size_t na = passages.table.size();
     const auto np = static_cast<std::uint32_t>(passages.crossing.size());
-    std::vector<Summary> summaries;
-    const std::size_t count = in.get_count("summaries", 17);
-    reserve_huge(summaries, count);
-    summaries.resize(count);
-    if (!summaries.empty() && summaries.size() != na) in.fail("summaries: wrong size");
-    for (auto& s : summaries) {
-        s.valid = in.get_bool("summary");
-        s.boundary = in.get_vector<PassageIndex>("boundary");
-        s.cost = in.get_vector<double>("boundary costs");
-        s.offset = in.get_vector<std::uint32_t>("boundary routes");
-        s.hops = in.get_vector<Summary::Step>("boundary steps");
-        in.check_indices(s.boundary, np, "boundary passage");
-        for (const double c : s.cost) in.check_cost(c, "boundary cost");
-        if (!std::is_sorted(s.boundary.begin(), s.boundary.end())) in.fail("boundary not sorted");
-        const std::size_t nb = s.boundary.size();
-        if (s.cost.size() != nb * nb || (s.valid && s.offset.size() != nb * nb + 1))
-            in.fail("summary tables: wrong size");
-        for (std::size_t k = 0; k + 1 < s.offset.size(); ++k)
-            if (s.offset[k] > s.offset[k + 1]) in.fail("summary routes not ascending");
-        if (!s.offset.empty() && (s.offset.front() != 0 || s.offset.back() != s.hops.size()))
-            in.fail("summary routes do not cover the steps");
+    const std::size_t areas = in.get<std::uint32_t>("hierarchy areas");  // checked: no count to allocate by
+    if (areas != 0 && areas != na) in.fail("hierarchy: wrong number of areas");
+    const std::size_t count = in.get_count("summaries", 21);
+    std::size_t non_leaves = 0;
+    for (const auto& a : graph.areas()) non_leaves += !a.is_leaf();
+    if (areas != 0 && count != non_leaves) in.fail("hierarchy: not one summary per area with children");
+    std::vector<std::uint32_t> slot(areas, no_summary);
+    std::vector<Summary> summaries(count);
+    std::vector<AreaIndex> area_of(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        area_of[k] = in.get_index(static_cast<std::uint32_t>(areas), "summary area");
+        if (k > 0 && area_of[k] <= area_of[k - 1]) in.fail("summary areas not ascending");
+        if (graph.area(area_of[k]).is_leaf()) in.fail("a summary of a leaf");
+        slot[area_of[k]] = static_cast<std::uint32_t>(k);
+        get_summary(in, summaries[k], np);
     }
     // A step goes through a leaf's table or a child summary's boundary; a summary's steps
     // use only its children, so expand() recurses down the (acyclic) hierarchy.
-    for (AreaIndex a = 0; a < summaries.size(); ++a)
-        for (const auto& step : summaries[a].hops) {
-            const bool inside = step.via < na && step.to < np && passages.graph->area(step.via).parent == a;
-            const std::size_t limit = !inside ? 0
+    for (std::size_t k = 0; k < count; ++k)
+        for (const auto& step : summaries[k].hops) {
+            const bool inside = step.via < na && step.to < np && graph.area(step.via).parent == area_of[k];
+            const Summary* child = inside && slot[step.via] != no_summary ? &summaries[slot[step.via]] : nullptr;
+            const std::size_t limit = !inside                   ? 0
                                       : passages.table[step.via] ? passages.table[step.via]->size()
-                                      : summaries[step.via].valid ? summaries[step.via].boundary.size()
-                                                                  : 0;
-            if (step.i >= limit || step.j >= limit) in.fail("summary step of area " + std::to_string(a) + " out of range");
+                                      : child && child->valid    ? child->boundary.size()
+                                                                 : 0;
+            if (step.i >= limit || step.j >= limit)
+                in.fail("summary step of area " + std::to_string(area_of[k]) + " out of range");
         }
     in.expect_end();
+    slot_ = std::move(slot);
     summaries_ = std::move(summaries);
 }
 

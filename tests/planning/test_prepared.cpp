@@ -558,3 +558,46 @@ TEST_CASE("prepared planner: in place, the largest tables stay in the file, and 
     CHECK(copy.crossing_points == original.crossing_points);
     CHECK(copy.reasons == original.reasons);
 }
+
+TEST_CASE("prepared planner: the hierarchy holds a summary per area with children, each checked",
+          "[planning][prepared]") {
+    const SmallPrepared small;
+    const auto map = model::Map::load(small.map_path);
+    std::size_t non_leaves = 0;
+    for (const auto& a : map->graph.areas()) non_leaves += !a.is_leaf();
+    REQUIRE(non_leaves > 0);
+    REQUIRE(non_leaves < map->graph.areas().size() / 4);
+    const std::string bytes = file_bytes(small.path);
+    // HIER: its tag and length, the graph's area count, the summaries' count, then each
+    // summary after its area's index.
+    const std::size_t hier = bytes.find("HIER");
+    REQUIRE(hier != std::string::npos);
+    const auto u32_at = [&](std::size_t at) {
+        std::uint32_t value = 0;
+        std::memcpy(&value, bytes.data() + at, sizeof value);
+        return value;
+    };
+    const std::size_t areas_at = hier + 12, count_at = hier + 16, first_area_at = hier + 20;
+    CHECK(u32_at(areas_at) == map->graph.areas().size());
+    CHECK(u32_at(count_at) == non_leaves);
+    const model::AreaIndex first = u32_at(first_area_at);
+    REQUIRE(first < map->graph.areas().size());
+    CHECK_FALSE(map->graph.area(first).is_leaf());
+    planning::LoadPreparedOptions unchecked;
+    unchecked.verify_checksum = false;
+    const std::string damaged = test::temp_dir() + "/small-hierarchy.osmagp";
+    const auto refused_with = [&](std::size_t at, std::uint32_t value) {
+        std::string changed = bytes;
+        std::memcpy(&changed[at], &value, sizeof value);
+        write_bytes(damaged, changed);
+        return refusal_message(damaged, unchecked);
+    };
+    CHECK_THAT(refused_with(areas_at, u32_at(areas_at) + 1), Catch::Contains("hierarchy: wrong number of areas"));
+    CHECK_THAT(refused_with(count_at, u32_at(count_at) - 1),
+               Catch::Contains("not one summary per area with children"));
+    CHECK_THAT(refused_with(first_area_at, map->graph.leaves().front()), Catch::Contains("a summary of a leaf"));
+    // Routes through it are those of the planner it was saved from.
+    const auto loaded = planning::Planner::load_prepared(small.path);
+    const planning::Planner built(map->graph, model_of("pedestrian"));
+    check_same_planner(built, *loaded.planner, 20);
+}
