@@ -42,7 +42,7 @@ std::string describe_area(const model::AreaGraph& graph, AreaIndex area) {
 }
 
 void PassageGraph::prepare(const model::AreaGraph& area_graph, const costs::TraversalCosts& traversal_costs,
-                           const CostModel& cost_model) {
+                           const CostModel& cost_model, bool passage_levels) {
     graph = &area_graph;
     costs = &traversal_costs;
     model = &cost_model;
@@ -56,12 +56,14 @@ void PassageGraph::prepare(const model::AreaGraph& area_graph, const costs::Trav
         if (area.is_leaf() && model::is_free_space(area.type)) table[area.index] = costs->find(area.index);
     }
     passage_blocked.assign(np, 0);
-    z.assign(np, 0.0);
-    level.assign(np, 0.0);
     crossing.assign(np, LocalPoint{});
-    for (const auto& p : graph->passages()) {
-        level[p.index] = passage_level(*graph, p);
-        z[p.index] = graph->elevation(level[p.index]);
+    if (passage_levels) {
+        z.assign(np, 0.0);
+        level.assign(np, 0.0);
+        for (const auto& p : graph->passages()) {
+            level[p.index] = passage_level(*graph, p);
+            z[p.index] = graph->elevation(level[p.index]);
+        }
     }
     for (const auto* t : table) {
         if (!t) continue;

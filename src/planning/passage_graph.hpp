@@ -81,9 +81,10 @@ struct PassageGraph {
     std::vector<int> passage_blocked;  // per passage
 
     /// Tables, levels, elevations and crossing points of every area and passage; clears
-    /// the closures.
+    /// the closures. `passage_levels` false: the passages' levels and elevations are left
+    /// to load() (the prepared file holds them: finding them takes a campus 11 ms).
     void prepare(const model::AreaGraph& area_graph, const costs::TraversalCosts& traversal_costs,
-                 const CostModel& cost_model);
+                 const CostModel& cost_model, bool passage_levels = true);
     /// Passages the planner cannot use both ways, as diagnostics (the map still plans).
     Diagnostics report_passages() const;
     std::optional<Diagnostic> passage_problem(const model::Passage& passage) const;
@@ -94,8 +95,9 @@ struct PassageGraph {
     void build_components();
     /// dead_end; all 0 unless `skip_dead_ends`.
     void build_dead_ends(bool skip_dead_ends);
-    /// What evaluate_model, build_edges, build_components and build_dead_ends made, for
-    /// the prepared planner file; load() reads it back after prepare(), checking every
+    /// What evaluate_model, build_edges, build_components and build_dead_ends made, and
+    /// the passages' levels and elevations, for the prepared planner file; load() reads
+    /// it back after prepare(…, false), checking every
     /// index against the tables (ArchiveError).
     void save(BinaryWriter& out) const;
     void load(BinaryReader& in);

@@ -236,7 +236,7 @@ void PlannerCore::finish_costs(PreparedSections& in, costs::TraversalCosts::Shar
     // As build() computes them for this profile: an update() recomputes with these options.
     if (costs.options().radius != model->radius_m() || costs.options().store_paths_max_passages != stored_paths())
         in.costs.fail("cost tables computed for another robot radius than the profile's");
-    passages.prepare(*graph, costs, *model);
+    passages.prepare(*graph, costs, *model, false);  // the levels are in the file
 }
 
 void PlannerCore::load_search(PreparedSections& in) {

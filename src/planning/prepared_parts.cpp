@@ -62,6 +62,8 @@ void PassageGraph::save(BinaryWriter& out) const {
     out.put_bools(usable);
     out.put_vector(penalty);
     out.put_vector(passage_seconds);
+    out.put_vector(level);
+    out.put_vector(z);
     out.put_vector(dead_end);
     out.put_shared(runs);
     out.put_shared(edges);
@@ -76,6 +78,8 @@ void PassageGraph::load(BinaryReader& in) {
     usable = in.get_bools("usable passages");
     penalty = in.get_vector<double>("penalties");
     passage_seconds = in.get_vector<double>("passage times");
+    level = in.get_vector<double>("passage levels");
+    z = in.get_vector<double>("passage elevations");
     dead_end = in.get_vector<char>("dead ends");
     runs = in.get_shared<EdgeRun>("edge runs");
     edges = in.get_shared<PassageEdge>("edges");
@@ -85,11 +89,15 @@ void PassageGraph::load(BinaryReader& in) {
     check_size(in, usable, np, "usable passages");
     check_size(in, penalty, np, "penalties");
     check_size(in, passage_seconds, np, "passage times");
+    check_size(in, level, np, "passage levels");
+    check_size(in, z, np, "passage elevations");
     check_size(in, dead_end, np, "dead ends");
     check_size(in, runs, 2 * np, "edge runs");
     if (!(lower_bound >= 0.0) || !std::isfinite(lower_bound)) in.fail("lower bound not a cost");
     for (const double p : penalty) in.check_cost(p, "penalty");
     for (const double s : passage_seconds) in.check_cost(s, "passage time");
+    for (std::size_t p = 0; p < np; ++p)
+        if (!(std::abs(level[p]) <= 1e6) || !std::isfinite(z[p])) in.fail("passage level or elevation out of range");
     for (std::size_t a = 0; a < na; ++a)
         if (component[a] != none ? component[a] >= component_size_of.size() : table[a] != nullptr)
             in.fail("component of area " + std::to_string(a) + " out of range");
