@@ -83,13 +83,17 @@ struct PreparedLoader {
 
 namespace {
 
-/// What either thread reads once its own part is done (PreparedLoader::load): the
-/// document's ways, the cells and the point index, each taken by the thread that is free
-/// first (which one varies from run to run with what the machine's memory costs), and
-/// between them a share of the cost tables once their load has begun: the first thread
-/// waits for those.
+/// What either thread does once its own part is done (PreparedLoader::load), each part
+/// taken by the thread that is free first (which one varies from run to run with what the
+/// machine's memory costs): the document's ways, the payload's checksum, the cells, the
+/// source map's checksum, a share of the cost tables, then the point index; and before
+/// each, a share of the cost tables if their load has begun: the first thread waits for
+/// those.
 struct LateParts {
     const MappedFile& file;
+    const std::string& path;
+    const LoadPreparedOptions& options;
+    const std::string& source;  ///< the source map to checksum, or empty
     PreparedPlanner& out;
     PlannerCore& core;
     BinaryReader& document;
@@ -98,20 +102,32 @@ struct LateParts {
     /// The cost tables' load once the first thread has begun it (null if it failed first).
     std::shared_future<std::shared_ptr<costs::TraversalCosts::SharedLoad>> costs_begun;
     std::atomic<int> next{0};
-    std::atomic<bool> stop{false};  ///< set when either thread fails: the load is lost
+    std::atomic<bool> stop{false};  ///< set when a part fails or finds damage: the load is lost
 
-    /// Reads parts until none is left. `index_here()` says whether the point index is
+    enum Verdict { unchecked, matched, mismatched };
+    std::atomic<int> payload{unchecked};  ///< the payload's checksum
+    // Written by the thread that checks the source map, read after the join.
+    bool source_checked = false;
+    std::exception_ptr source_failed = nullptr;
+
+    enum Part { ways, payload_checksum, cell_tables, source_checksum, cost_share, point_index, part_count };
+
+    /// Takes parts until none is left. `index_here()` says whether the point index is
     /// built here, once the cost tables are read (the second thread waits for them).
     template <class IndexHere>
     void take(IndexHere index_here) {
-        for (int k = 0; !stop && (help_with_costs(false), k = next.fetch_add(1)) < 4;) {
-            if (k == 0) {
+        for (int k = 0; !stop && (help_with_costs(false), k = next.fetch_add(1)) < part_count;) {
+            if (k == ways) {
                 read_document_ways(document, out.map->document, way_count);
                 if (!document.keeper()) file.release(document);  // else the tags are viewed in place
-            } else if (k == 1) {
+            } else if (k == payload_checksum) {
+                check_payload();
+            } else if (k == cell_tables) {
                 core.cells.read(cells);
                 if (!cells.keeper()) file.release(cells);  // else viewed in place
-            } else if (k == 2) {
+            } else if (k == source_checksum) {
+                check_source_map();
+            } else if (k == cost_share) {
                 help_with_costs(true);
             } else if (index_here()) {
                 core.locator.build(core.passages);
@@ -125,17 +141,18 @@ struct LateParts {
         if (!wait && costs_begun.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
         if (const auto& load = costs_begun.get()) costs::TraversalCosts::read_chunks(*load);
     }
+    void check_payload() noexcept;
+    void check_source_map() noexcept;
+    /// After the join: the checksums' verdicts, the payload's first (each checked now if
+    /// no part got to it: damage is reported as the checksum's, whatever it caused).
+    void report_checks();
 };
 
 /// What the loader's second thread reads (PreparedLoader::load): the graph's passage
-/// tables first on a large map, then the checksums, then what is left of the late parts
-/// (on a large map, usually while the first thread reads the cost tables).
+/// tables first on a large map, then the late parts (on a large map, the first of them
+/// while the first thread reads the cost tables).
 struct BesideLoad {
     const MappedFile& file;
-    const std::string& path;
-    const LoadPreparedOptions& options;
-    const std::string& source;  ///< the source map to checksum, or empty
-    PreparedPlanner& out;
     std::size_t way_count;
     BinaryReader& passage_tables;
     LateParts& late;
@@ -288,16 +305,22 @@ PayloadSections open_sections(BinaryReader& payload) {
     return s;
 }
 
-/// After the first thread's part: the second's joined (its failure, the checksum's, first),
-/// the request checked, the first's failure reported, then what needs both parts.
-void join_and_finish(std::future<void>& side, const std::exception_ptr& failed, const std::string& path,
-                     const LoadPreparedOptions& options, const PreparedPlanner& out, PlannerCore& core,
+/// After the first thread's part: the second's joined, the checksums' verdicts, the
+/// second's failure, the request checked, the first's failure, then what needs both parts.
+void join_and_finish(std::future<void>& side, const std::exception_ptr& failed, LateParts& late,
                      const PreparedSections& sections, bool build_locator) {
+    const std::string& path = late.path;
+    std::exception_ptr side_failed;
     try {
         side.get();
     } catch (...) {
-        rethrow_prepared(std::current_exception(), path);
+        side_failed = std::current_exception();
     }
+    late.report_checks();
+    if (side_failed) rethrow_prepared(side_failed, path);
+    const PreparedPlanner& out = late.out;
+    const LoadPreparedOptions& options = late.options;
+    PlannerCore& core = late.core;
     // Known good now (checksum, source): a mismatch is the profile's, not damage's.
     check_request(path, out.info, options);
     if (failed) rethrow_prepared(failed, path);
@@ -338,34 +361,52 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
     return PreparedLoader::load(file, nullptr, name, options);
 }
 
+void LateParts::check_payload() noexcept {
+    const char* bytes = file.data() + prepared_prefix_size;
+    const bool damaged =
+        options.verify_checksum && checksum64(bytes, out.info.payload_size) != out.info.payload_checksum;
+    payload = damaged ? mismatched : matched;
+    if (damaged) stop = true;
+}
+
+void LateParts::check_source_map() noexcept {
+    try {
+        if (!source.empty()) check_source(path, out.info, source);
+    } catch (...) {
+        source_failed = std::current_exception();
+        stop = true;
+    }
+    source_checked = true;
+}
+
+void LateParts::report_checks() {
+    if (payload == unchecked) check_payload();
+    if (payload == mismatched)
+        throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
+    if (!source_checked) check_source_map();
+    if (source_failed) std::rethrow_exception(source_failed);
+}
+
 void BesideLoad::run(std::future<bool> tables_read) {
-    const HugePageAdvice side_advice(options.huge_pages);
-    std::exception_ptr passages_failed;
+    const HugePageAdvice side_advice(late.options.huge_pages);
     if (read_passages) {
         try {
             passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, way_count));
             file.release(passage_tables);
         } catch (...) {
-            passages_failed = std::current_exception();
-            passages_read.set_exception(passages_failed);
+            passages_read.set_exception(std::current_exception());
+            throw;  // reported after the checksums (LateParts::report_checks)
         }
     }
-    // Damage is reported as the checksum's, whatever it caused.
-    const char* payload_bytes = file.data() + prepared_prefix_size;
-    if (options.verify_checksum && checksum64(payload_bytes, out.info.payload_size) != out.info.payload_checksum)
-        throw PreparedError(Kind::corrupt, path + ": checksum mismatch (the file is corrupt); run osmag prepare again");
-    if (passages_failed) std::rethrow_exception(passages_failed);
-    if (!source.empty()) check_source(path, out.info, source);
     late.take([&tables_read] { return tables_read.get(); });
 }
 
 // The graph and the search tables are read on this thread; beside them, on a second one,
-// the graph's passages and node tables (first: the graph waits for them) and the checksums
-// (the payload's, the source map's). Then both take the late parts: the document's ways,
-// the cells, the cost tables' chunks the first thread has not taken yet and, once the
-// cost tables are read, the point index. Every section is checked on its
-// own (bounds, indices), so reading before the checksum is known is safe; a checksum
-// mismatch is reported in preference to what it caused.
+// the graph's passages and node tables (first: the graph waits for them). Then both take
+// the late parts (LateParts: the ways, the checksums, the cells, the cost tables' chunks
+// this thread has not taken yet and, once the cost tables are read, the point index).
+// Every section is checked on its own (bounds, indices), so reading before the checksum
+// is known is safe; a checksum mismatch is reported in preference to what it caused.
 PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_ptr<const void>& keeper,
                                      const std::string& path, const LoadPreparedOptions& options) {
     const HugePageAdvice advice(options.huge_pages);
@@ -400,9 +441,9 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
     auto passages_future = passages_read.get_future();
     const bool passages_beside = passage_tables.size() >= passages_beside_bytes;
     std::promise<std::shared_ptr<costs::TraversalCosts::SharedLoad>> costs_begun;
-    LateParts late{file, out, core, document, way_count, sections.cells, costs_begun.get_future().share()};
-    BesideLoad beside{file,           path, options,      source,       out,
-                      way_count,      passage_tables, late, passages_read, passages_beside};
+    LateParts late{file,     path,      options, source, out, core, document, way_count, sections.cells,
+                   costs_begun.get_future().share()};
+    BesideLoad beside{file, way_count, passage_tables, late, passages_read, passages_beside};
     auto side = std::async(std::launch::async, [&beside, &late, tables = locate_beside.get_future()]() mutable {
         try {
             beside.run(std::move(tables));
@@ -442,7 +483,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
         } catch (const std::future_error&) {  // already set: the cost tables or later failed
         }
     }
-    join_and_finish(side, failed, path, options, out, core, sections, !located_beside);
+    join_and_finish(side, failed, late, sections, !located_beside);
     out.planner = std::make_unique<Planner>(std::move(planner));
     return out;
 }

@@ -273,6 +273,16 @@ TEST_CASE("prepared planner: a map of ten thousand areas loads back query for qu
     planning::LoadPreparedOptions unchecked;
     unchecked.verify_checksum = false;
     CHECK_THAT(refusal_message(damaged, unchecked), Catch::Contains("section GPAS: truncated"));
+    // The checks' order does not depend on which thread takes them: the payload's checksum,
+    // then the source map's, then what the damage made a section's reader refuse.
+    planning::LoadPreparedOptions changed_source;
+    changed_source.source_map = damaged;  // not the map it was prepared from
+    for (int round = 0; round < 5; ++round) {
+        CHECK_THAT(refusal_message(damaged, changed_source), Catch::Contains("checksum mismatch"));
+        changed_source.verify_checksum = false;
+        CHECK(refusal(damaged, changed_source) == PreparedError::Kind::stale);
+        changed_source.verify_checksum = true;
+    }
 }
 
 TEST_CASE("prepared planner: preparing a map twice gives the same file", "[planning][prepared]") {
