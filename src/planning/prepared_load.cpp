@@ -14,7 +14,9 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <mutex>
 #include <optional>
+#include <vector>
 
 #include "osmag/core/binary.hpp"
 #include "osmag/planning/prepared.hpp"
@@ -119,12 +121,12 @@ struct LateParts {
         for (int k = 0; !stop && (help_with_costs(false), k = next.fetch_add(1)) < part_count;) {
             if (k == ways) {
                 read_document_ways(document, out.map->document, way_count);
-                if (!document.keeper()) file.release(document);  // else the tags are viewed in place
+                if (!document.keeper()) release(document);  // else the tags are viewed in place
             } else if (k == payload_checksum) {
                 check_payload();
             } else if (k == cell_tables) {
                 core.cells.read(cells);
-                if (!cells.keeper()) file.release(cells);  // else viewed in place
+                if (!cells.keeper()) release(cells);  // else viewed in place
             } else if (k == source_checksum) {
                 check_source_map();
             } else if (k == cost_share) {
@@ -143,6 +145,12 @@ struct LateParts {
     }
     void check_payload() noexcept;
     void check_source_map() noexcept;
+    /// Gives back the pages of a section that is read (MappedFile::release), and again
+    /// after the payload's checksum, which reads every page: so that they are not resident
+    /// twice (read into the planner and mapped) at the peak, whichever comes first.
+    void release(const BinaryReader& section);
+    std::mutex released_mutex{};
+    std::vector<const BinaryReader*> released{};  ///< guarded by released_mutex
     /// After the join: the checksums' verdicts, the payload's first (each checked now if
     /// no part got to it: damage is reported as the checksum's, whatever it caused).
     void report_checks();
@@ -367,6 +375,14 @@ void LateParts::check_payload() noexcept {
         options.verify_checksum && checksum64(bytes, out.info.payload_size) != out.info.payload_checksum;
     payload = damaged ? mismatched : matched;
     if (damaged) stop = true;
+    const std::lock_guard<std::mutex> lock(released_mutex);
+    for (const BinaryReader* section : released) file.release(*section);
+}
+
+void LateParts::release(const BinaryReader& section) {
+    const std::lock_guard<std::mutex> lock(released_mutex);
+    file.release(section);
+    released.push_back(&section);
 }
 
 void LateParts::check_source_map() noexcept {
@@ -392,7 +408,7 @@ void BesideLoad::run(std::future<bool> tables_read) {
     if (read_passages) {
         try {
             passages_read.set_value(model::AreaGraph::read_passage_tables(passage_tables, way_count));
-            file.release(passage_tables);
+            late.release(passage_tables);
         } catch (...) {
             passages_read.set_exception(std::current_exception());
             throw;  // reported after the checksums (LateParts::report_checks)
@@ -457,19 +473,19 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
         out.map->graph = model::AreaGraph::load(graph, out.map->document, way_count, [&] {
             if (passages_beside) return passages_future.get();
             auto tables = model::AreaGraph::read_passage_tables(passage_tables, way_count);
-            file.release(passage_tables);
+            late.release(passage_tables);
             return tables;
         });
-        file.release(graph);
+        late.release(graph);
         const auto cost_load = core.begin_costs(sections);
         costs_begun.set_value(cost_load);
         costs::TraversalCosts::read_chunks(*cost_load);
         core.finish_costs(sections, *cost_load);
-        if (!keeper) file.release(sections.costs);  // else the matrices are viewed in place
+        if (!keeper) late.release(sections.costs);  // else the matrices are viewed in place
         located_beside = out.map->graph.areas().size() >= locate_beside_areas;
         locate_beside.set_value(located_beside);
         core.load_search(sections);
-        if (!keeper) file.release(sections.passages);  // else the edges are viewed in place
+        if (!keeper) late.release(sections.passages);  // else the edges are viewed in place
         late.take([located_beside] { return located_beside; });
     } catch (...) {
         late.stop = true;
