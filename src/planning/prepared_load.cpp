@@ -87,10 +87,11 @@ namespace {
 
 /// What either thread does once its own part is done (PreparedLoader::load), each part
 /// taken by the thread that is free first (which one varies from run to run with what the
-/// machine's memory costs): the document's ways, the payload's checksum, the cells, the
-/// source map's checksum, a share of the cost tables, then the point index; and before
-/// each, a share of the cost tables if their load has begun: the first thread waits for
-/// those.
+/// machine's memory costs): the payload's checksum (first: it brings back the pages of
+/// the sections already read, best while little has been copied from them), the document's
+/// ways, the cells, the source map's checksum, a share of the cost tables, then the point
+/// index; and before each, a share of the cost tables if their load has begun: the first
+/// thread waits for those.
 struct LateParts {
     const MappedFile& file;
     const std::string& path;
@@ -112,7 +113,7 @@ struct LateParts {
     bool source_checked = false;
     std::exception_ptr source_failed = nullptr;
 
-    enum Part { ways, payload_checksum, cell_tables, source_checksum, cost_share, point_index, part_count };
+    enum Part { payload_checksum, ways, cell_tables, source_checksum, cost_share, point_index, part_count };
 
     /// Takes parts until none is left. `index_here()` says whether the point index is
     /// built here, once the cost tables are read (the second thread waits for them).
@@ -143,7 +144,7 @@ struct LateParts {
         if (!wait && costs_begun.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
         if (const auto& load = costs_begun.get()) costs::TraversalCosts::read_chunks(*load);
     }
-    void check_payload() noexcept;
+    void check_payload();
     void check_source_map() noexcept;
     /// Gives back the pages of a section that is read (MappedFile::release), and again
     /// after the payload's checksum, which reads every page: so that they are not resident
@@ -369,7 +370,7 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
     return PreparedLoader::load(file, nullptr, name, options);
 }
 
-void LateParts::check_payload() noexcept {
+void LateParts::check_payload() {
     const char* bytes = file.data() + prepared_prefix_size;
     const bool damaged =
         options.verify_checksum && checksum64(bytes, out.info.payload_size) != out.info.payload_checksum;
@@ -419,7 +420,7 @@ void BesideLoad::run(std::future<bool> tables_read) {
 
 // The graph and the search tables are read on this thread; beside them, on a second one,
 // the graph's passages and node tables (first: the graph waits for them). Then both take
-// the late parts (LateParts: the ways, the checksums, the cells, the cost tables' chunks
+// the late parts (LateParts: the checksums, the ways, the cells, the cost tables' chunks
 // this thread has not taken yet and, once the cost tables are read, the point index).
 // Every section is checked on its own (bounds, indices), so reading before the checksum
 // is known is safe; a checksum mismatch is reported in preference to what it caused.

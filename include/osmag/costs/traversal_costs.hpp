@@ -207,13 +207,15 @@ public:
     /// damaged chunk's), are those of load().
     class SharedLoad;
     /// Reads what comes before and after the chunks and finds the chunks; reads none.
-    /// `graph` must outlive the load. O(number of chunks).
+    /// `graph`, complete (the chunks' tables are checked against it), must outlive the
+    /// load. O(number of tables): their slots are made here.
     static std::shared_ptr<SharedLoad> begin_load(BinaryReader& in, const model::AreaGraph& graph);
     /// Reads chunks no thread has taken yet until none is left. Thread-safe; never throws
     /// (an error is kept for finish_load). O(size of the chunks read).
     static void read_chunks(SharedLoad& load) noexcept;
-    /// Waits for the chunks other threads are reading, checks the whole (each table's area
-    /// a free-space leaf, once) and takes it; throws ArchiveError as load() would. Once.
+    /// Reads the chunks left, waits for those other threads are reading, checks the whole
+    /// (each table's area a free-space leaf, once) and takes it; throws ArchiveError as
+    /// load() would. Once per load.
     void finish_load(SharedLoad& load);
 
 private:
