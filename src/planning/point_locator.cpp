@@ -64,7 +64,12 @@ std::size_t PointLocator::LevelIndex::clamp_row(double y) const {
 }
 
 void PointLocator::build(const PassageGraph& passages) {
-    graph_ = passages.graph;
+    measure(*passages.graph);
+    index(passages);
+}
+
+void PointLocator::measure(const model::AreaGraph& graph) {
+    graph_ = &graph;
     const std::size_t na = graph_->areas().size();
     size_m2_.assign(na, 0.0);
     area_box_.assign(na, geometry::Box{});
@@ -72,6 +77,9 @@ void PointLocator::build(const PassageGraph& passages) {
         if (area.polygon.size() >= 3) size_m2_[area.index] = std::abs(geometry::signed_area(area.polygon));
         area_box_[area.index] = geometry::bounding_box(area.polygon);
     }
+}
+
+void PointLocator::index(const PassageGraph& passages) {
     std::map<double, std::vector<AreaIndex>> by_level;
     std::vector<AreaIndex> without_level;
     for (AreaIndex a = 0; a < passages.table.size(); ++a) {

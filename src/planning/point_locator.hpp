@@ -17,8 +17,15 @@ namespace osmag::planning {
 
 class PointLocator {
 public:
-    /// Indexes the free-space leaves (with a cost table and at least three points).
+    /// Indexes the free-space leaves (with a cost table and at least three points):
+    /// measure(*passages.graph), then index(passages).
     void build(const PassageGraph& passages);
+    /// The part of build() that needs only the graph: every area's size and box (a
+    /// loader does it before the cost tables are read). O(vertices).
+    void measure(const model::AreaGraph& graph);
+    /// The rest: the grids of each level's leaves. Precondition: measure() on the graph
+    /// of `passages`. O(leaves + grid cells).
+    void index(const PassageGraph& passages);
     /// See Planner::locate. `snap_distance_m`: PlannerOptions::snap_distance_m.
     LocatedPoint locate(const PlacePoint& point, double snap_distance_m) const;
 

@@ -89,9 +89,10 @@ namespace {
 /// taken by the thread that is free first (which one varies from run to run with what the
 /// machine's memory costs): the payload's checksum (first: it brings back the pages of
 /// the sections already read, best while little has been copied from them), the document's
-/// ways, the cells, the source map's checksum, a share of the cost tables, then the point
-/// index; and before each, a share of the cost tables if their load has begun: the first
-/// thread waits for those.
+/// ways, the areas' sizes and boxes for the point index (once the graph is read), the cells,
+/// the source map's checksum, a share of the cost tables, then the point index; and before
+/// each, a share of the cost tables if their load has begun: the first thread waits for
+/// those.
 struct LateParts {
     const MappedFile& file;
     const std::string& path;
@@ -113,7 +114,13 @@ struct LateParts {
     bool source_checked = false;
     std::exception_ptr source_failed = nullptr;
 
-    enum Part { payload_checksum, ways, cell_tables, source_checksum, cost_share, point_index, part_count };
+    /// Set once the areas are measured for the point index (or that part failed).
+    std::promise<void> measures{};
+    std::shared_future<void> measured = measures.get_future().share();
+
+    enum Part {
+        payload_checksum, ways, area_measures, cell_tables, source_checksum, cost_share, point_index, part_count
+    };
 
     /// Takes parts until none is left. `index_here()` says whether the point index is
     /// built here, once the cost tables are read (the second thread waits for them).
@@ -125,6 +132,8 @@ struct LateParts {
                 if (!document.keeper()) release(document);  // else the tags are viewed in place
             } else if (k == payload_checksum) {
                 check_payload();
+            } else if (k == area_measures) {
+                measure_areas();
             } else if (k == cell_tables) {
                 core.cells.read(cells);
                 if (!cells.keeper()) release(cells);  // else viewed in place
@@ -133,7 +142,8 @@ struct LateParts {
             } else if (k == cost_share) {
                 help_with_costs(true);
             } else if (index_here()) {
-                core.locator.build(core.passages);
+                measured.get();  // here or on the other thread
+                core.locator.index(core.passages);
             }
         }
     }
@@ -146,6 +156,8 @@ struct LateParts {
     }
     void check_payload();
     void check_source_map() noexcept;
+    /// The point index's measures of the areas, on a map whose index is built here.
+    void measure_areas();
     /// Gives back the pages of a section that is read (MappedFile::release), and again
     /// after the payload's checksum, which reads every page: so that they are not resident
     /// twice (read into the planner and mapped) at the peak, whichever comes first.
@@ -386,6 +398,18 @@ void LateParts::release(const BinaryReader& section) {
     released.push_back(&section);
 }
 
+void LateParts::measure_areas() {
+    try {
+        // The graph is read once the cost tables' load has begun (null: it failed first).
+        if (costs_begun.get() && out.map->graph.areas().size() >= locate_beside_areas)
+            core.locator.measure(out.map->graph);
+        measures.set_value();
+    } catch (...) {
+        measures.set_exception(std::current_exception());
+        throw;
+    }
+}
+
 void LateParts::check_source_map() noexcept {
     try {
         if (!source.empty()) check_source(path, out.info, source);
@@ -483,7 +507,7 @@ PreparedPlanner PreparedLoader::load(const MappedFile& file, const std::shared_p
         costs::TraversalCosts::read_chunks(*cost_load);
         core.finish_costs(sections, *cost_load);
         if (!keeper) late.release(sections.costs);  // else the matrices are viewed in place
-        located_beside = out.map->graph.areas().size() >= locate_beside_areas;
+        located_beside = out.map->graph.areas().size() >= locate_beside_areas;  // as measure_areas()
         locate_beside.set_value(located_beside);
         core.load_search(sections);
         if (!keeper) late.release(sections.passages);  // else the edges are viewed in place
