@@ -196,7 +196,11 @@ public:
     void read_chunk(std::size_t k, const std::shared_ptr<MonotonicArena>& arena) {
         BinaryReader& in = chunks[k];
         const std::size_t first = k * per_chunk, last = std::min(next.areas.size(), first + per_chunk);
-        for (std::size_t i = first; i < last; ++i) next.results[i] = get_result(in, graph, next.areas[i], arena);
+        for (std::size_t i = first; i < last; ++i) {
+            next.results[i] = get_result(in, graph, next.areas[i], arena);
+            const auto& a = graph.area(next.areas[i].area);  // in cache: get_costs read its passages
+            if (!a.is_leaf() || !model::is_free_space(a.type)) in.fail("cost table for an area that has none");
+        }
         in.expect_end();
     }
     void note_failure(std::size_t k) noexcept {
@@ -266,9 +270,7 @@ void TraversalCosts::finish_load(SharedLoad& load) {
     Impl& next = load.next;
     for (std::size_t k = 0; k < next.areas.size(); ++k) {
         const AreaIndex area = next.areas[k].area;
-        const auto& a = load.graph.area(area);
-        if (!a.is_leaf() || !model::is_free_space(a.type) || next.slot(area))
-            load.chunks[k / load.per_chunk].fail("cost table for an area that has none");
+        if (next.slot(area)) load.chunks[k / load.per_chunk].fail("two cost tables for one area");
         next.slot_of_area[area] = static_cast<std::uint32_t>(k);
     }
     next.unkeyed = &load.graph;

@@ -155,4 +155,12 @@ TEST_CASE("a damaged chunk of cost tables is reported as one thread reading in o
     // Two tables per chunk: half the chunks are looked for, then the rest is not the counts.
     CHECK_THAT(two_thread_error(claiming(2), graph), Catch::Contains("corrupt"));
     CHECK(two_thread_error(claiming(2), graph) == serial_error(claiming(2), graph));
+
+    // A chunk in place of another (where the alignment is the same): its area twice.
+    std::size_t j = 2;
+    while (j < chunks.size() && (chunks[j] - chunks[0]) % 8 != 0) ++j;
+    REQUIRE(j + 1 < chunks.size());
+    const std::string twice = bytes.substr(0, chunks[j]) + bytes.substr(chunks[0], chunks[1] - chunks[0]) +
+                              bytes.substr(chunks[j + 1]);
+    CHECK_THAT(two_thread_error(twice, graph), Catch::Contains("two cost tables for one area"));
 }

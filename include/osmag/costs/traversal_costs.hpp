@@ -214,8 +214,8 @@ public:
     /// (an error is kept for finish_load). O(size of the chunks read).
     static void read_chunks(SharedLoad& load) noexcept;
     /// Reads the chunks left, waits for those other threads are reading, checks the whole
-    /// (each table's area a free-space leaf, once) and takes it; throws ArchiveError as
-    /// load() would. Once per load.
+    /// (one table per area) and takes it; throws ArchiveError as load() would. Once per
+    /// load.
     void finish_load(SharedLoad& load);
 
 private:
