@@ -127,11 +127,11 @@ struct LateParts {
     template <class IndexHere>
     void take(IndexHere index_here) {
         for (int k = 0; !stop && (help_with_costs(false), k = next.fetch_add(1)) < part_count;) {
-            if (k == ways) {
+            if (k == payload_checksum) {
+                check_payload();
+            } else if (k == ways) {
                 read_document_ways(document, out.map->document, way_count);
                 if (!document.keeper()) release(document);  // else the tags are viewed in place
-            } else if (k == payload_checksum) {
-                check_payload();
             } else if (k == area_measures) {
                 measure_areas();
             } else if (k == cell_tables) {
@@ -170,8 +170,8 @@ struct LateParts {
 };
 
 /// What the loader's second thread reads (PreparedLoader::load): the graph's passage
-/// tables first on a large map, then the late parts (on a large map, the first of them
-/// while the first thread reads the cost tables).
+/// tables first on a large map (the first thread's graph waits for them), then the late
+/// parts.
 struct BesideLoad {
     const MappedFile& file;
     std::size_t way_count;
@@ -383,9 +383,12 @@ PreparedPlanner Planner::load_prepared_bytes(std::string_view bytes, const std::
 }
 
 void LateParts::check_payload() {
+    if (!options.verify_checksum) {  // taken as matched: no page read, none to give back
+        payload = matched;
+        return;
+    }
     const char* bytes = file.data() + prepared_prefix_size;
-    const bool damaged =
-        options.verify_checksum && checksum64(bytes, out.info.payload_size) != out.info.payload_checksum;
+    const bool damaged = checksum64(bytes, out.info.payload_size) != out.info.payload_checksum;
     payload = damaged ? mismatched : matched;
     if (damaged) stop = true;
     const std::lock_guard<std::mutex> lock(released_mutex);

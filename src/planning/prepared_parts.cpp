@@ -167,8 +167,8 @@ void Hierarchy::load(BinaryReader& in, const PassageGraph& passages) {
     const std::size_t areas = in.get<std::uint32_t>("hierarchy areas");  // checked: no count to allocate by
     if (areas != 0 && areas != na) in.fail("hierarchy: wrong number of areas");
     const std::size_t count = in.get_count("summaries", 21);
-    std::size_t non_leaves = 0;
-    for (const auto& a : graph.areas()) non_leaves += !a.is_leaf();
+    // The graph's leaves are checked against its children when it is read (GRPH).
+    const std::size_t non_leaves = graph.areas().size() - graph.leaves().size();
     if (areas != 0 && count != non_leaves) in.fail("hierarchy: not one summary per area with children");
     std::vector<std::uint32_t> slot(areas, no_summary);
     std::vector<Summary> summaries(count);
